@@ -61,6 +61,8 @@ tcc_unit_test(pipeline
 # End-to-end tests drive the built tcc binary through Python scripts (Debian's python3).
 set(TCC_PY /usr/bin/python3)
 set(TCC_BIN $<TARGET_FILE:tcc>)
+# The setup installs every program the tests, scripts and Makefile call (issue 18).
+add_test(NAME "setup: every program called is installed by scripts/packages.txt" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/external_programs.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "errors: every case" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_error_cases.py --tcc ${TCC_BIN} --cases ${CMAKE_CURRENT_SOURCE_DIR}/errors)
 add_test(NAME "errors: every code documented and tested" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_codes.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "golden: outputs" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_golden.py --tcc ${TCC_BIN} --root ${PROJECT_SOURCE_DIR})

@@ -89,7 +89,9 @@ class Resolver {
 
   model::ResolvedProgram Run() {
     if (project_.workflow) {
-      Frame main{&*project_.workflow, "", "", nullptr, nullptr};
+      // Pending instances keep pointers to their frame until ResolveInstance below, so every
+      // frame, the main one included, is owned by the resolver rather than by a local.
+      const Frame& main = NewFrame(Frame{&*project_.workflow, "", "", nullptr, nullptr});
       DeclareFlow(main);
       Expand(main);
       flat_.present = true;
@@ -218,6 +220,12 @@ class Resolver {
     return order;
   }
 
+  // Frames live as long as the resolver: Pending::frame, children_ and Frame::parent point at them.
+  const Frame& NewFrame(Frame f) {
+    frames_.push_back(std::make_unique<Frame>(std::move(f)));
+    return *frames_.back();
+  }
+
   void Expand(const Frame& f) {
     for (const model::WorkflowNode* np : RunOrder(*f.wf)) {
       const model::WorkflowNode& n = *np;
@@ -232,13 +240,12 @@ class Resolver {
       } else if (n.kind == model::WorkflowNode::Kind::kSubworkflow) {
         const model::Workflow* sub = project_.FindWorkflow(n.workflow);
         if (!sub || depth_ > 32) continue;  // unknown, or a cycle (reported by the checks)
-        auto frame = std::make_unique<Frame>(Frame{sub, f.prefix + n.name + "/", f.flow_prefix + n.name + ".", &f, &n});
-        children_[{&f, n.name}] = frame.get();
+        const Frame& frame = NewFrame(Frame{sub, f.prefix + n.name + "/", f.flow_prefix + n.name + ".", &f, &n});
+        children_[{&f, n.name}] = &frame;
         ++depth_;
-        DeclareFlow(*frame);
-        Expand(*frame);
+        DeclareFlow(frame);
+        Expand(frame);
         --depth_;
-        frames_.push_back(std::move(frame));
       }
     }
   }
