@@ -36,7 +36,7 @@ golden-update: build
 	@$(PY) tests/scripts/run_golden.py --tcc $(BUILD)/bin/tcc --root . --update
 
 sanitize: setup
-	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTCC_SANITIZE=ON $(LAUNCHER)
+	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTCC_SANITIZE=ON -DTCC_BENCH=OFF $(LAUNCHER)
 	@cmake --build build-asan -j $(JOBS)
 	@cd build-asan && TCC_SANITIZED=1 ASAN_OPTIONS=detect_leaks=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \

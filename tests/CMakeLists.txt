@@ -65,7 +65,15 @@ set(TCC_BIN $<TARGET_FILE:tcc>)
 add_test(NAME "setup: every program called is installed by scripts/packages.txt" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/external_programs.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "errors: every case" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_error_cases.py --tcc ${TCC_BIN} --cases ${CMAKE_CURRENT_SOURCE_DIR}/errors)
 add_test(NAME "errors: every code documented and tested" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_codes.py --root ${PROJECT_SOURCE_DIR})
-add_test(NAME "golden: outputs" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_golden.py --tcc ${TCC_BIN} --root ${PROJECT_SOURCE_DIR})
+# One test per golden entry, so a failure names its file and the entries run in parallel.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.txt)
+file(STRINGS ${PROJECT_SOURCE_DIR}/golden/manifest.txt golden_lines REGEX "^[^# ]")
+foreach(line IN LISTS golden_lines)
+  string(REGEX MATCH "^[^ ]+" golden_name "${line}")
+  add_test(NAME "golden: ${golden_name}" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_golden.py
+           --tcc ${TCC_BIN} --root ${PROJECT_SOURCE_DIR} --only ${golden_name})
+  set_tests_properties("golden: ${golden_name}" PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 add_test(NAME "schema: examples validate" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/validate_schema.py --tcc ${TCC_BIN} --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "sarif: valid 2.1.0" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/validate_sarif.sh ${TCC_BIN} ${PROJECT_SOURCE_DIR})
 add_test(NAME "robustness: hostile inputs" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/hostile_inputs.py --tcc ${TCC_BIN})
@@ -79,7 +87,7 @@ set_tests_properties("fuzzy: fuzzylite examples reproduce their FLD" PROPERTIES 
 add_test(NAME "teaching: round trip of the plugin's files" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/teaching_roundtrip.py --tcc ${TCC_BIN} --data ${PROJECT_SOURCE_DIR}/../shared/data --examples ${PROJECT_SOURCE_DIR}/examples/teaching)
 add_test(NAME "teaching: export writes YAML as PyYAML does" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/teaching_yaml_style.py --tcc ${TCC_BIN} --data ${PROJECT_SOURCE_DIR}/../shared/data)
 set_tests_properties("teaching: round trip of the plugin's files" PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties("golden: outputs" "schema: examples validate" "cli: exit codes and help" PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties("schema: examples validate" "cli: exit codes and help" PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 tcc_unit_test(runtime
   unit/runtime/bundle_test.cpp
   unit/runtime/semantics_test.cpp

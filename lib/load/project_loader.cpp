@@ -373,9 +373,6 @@ class ProjectLoader {
     if (const Node* m = map.Get("master")) {
       if (ReadString(*m, "master", &part.master, diags_)) part.master_loc = m->loc;
     }
-    if (const Node* m = map.Get("master")) {
-      if (ReadString(*m, "master", &part.master, diags_)) part.master_loc = m->loc;
-    }
     if (const Node* f = map.Get("features")) ReadInlineFeatures(*f, part);
     if (const Node* m = map.Get("mesh")) ReadMeshRef(*m, part, file);
   }
