@@ -39,8 +39,13 @@ tools="${TCC_TOOLS_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/tcc/tools-v1}"
 if [[ ! -f "$tools/.installed" ]]; then
   echo "setup: installing npm checkers into $tools"
   mkdir -p "$tools"
-  (cd "$tools" && npm install --no-audit --no-fund --silent \
-      gltf-validator@2.0.0-dev.3.10 @microsoft/sarif-multitool@5.7.0 >/dev/null)
+  log="$tools/npm-install.log"
+  if ! (cd "$tools" && npm install --no-audit --no-fund \
+      gltf-validator@2.0.0-dev.3.10 @microsoft/sarif-multitool@5.7.0 >"$log" 2>&1); then
+    echo "setup: npm install failed (the whole log: $log):" >&2
+    grep -i "err" "$log" | head -20 >&2
+    exit 1
+  fi
   # npm 11 skips the package's postinstall chmod (see ecosystem.md 4)
   chmod u+x "$tools"/node_modules/@microsoft/sarif-multitool-linux/Sarif.Multitool 2>/dev/null || true
   touch "$tools/.installed"
