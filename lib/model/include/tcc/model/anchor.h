@@ -89,4 +89,29 @@ struct WorldModel {
   std::vector<PerceivedPart> parts;  // in file order
 };
 
+/// A footprint (x by y, metres) to place on a grid.
+struct Footprint {
+  double x = 0, y = 0;
+};
+
+/// How one template is anchored (lib/plan Anchor, spec/anchor.md).
+struct TemplateAnchor {
+  int perceived = -1;        // index into the world's parts, -1 when not served
+  double distance = 0;       // to the template location's reference point
+  std::optional<Pose> goal;  // the placement (area goals) or the goal pose
+  Footprint footprint;       // used by the grid planner (area goals only)
+};
+
+/// The anchoring of a project's templates to the parts of a world file.
+struct Anchoring {
+  bool complete = false;
+  double cost = 0;                        // total distance, when complete
+  std::vector<TemplateAnchor> templates;  // parallel to Project::templates
+  /// When incomplete: the templates some maximum matching leaves out, the perceived parts
+  /// they can use between them, and how many of them cannot be served.
+  std::vector<int> unserved;
+  std::vector<int> usable;
+  int shortfall = 0;
+};
+
 }  // namespace tcc::model

@@ -97,6 +97,14 @@ struct Schedule {
   bool allocation_exact = true;
 };
 
+/// An execution event replayed on a plan (`tcc plan --dispatch`, spec/plan.md "Dispatch").
+struct DispatchEvent {
+  std::string kind;  // "done" or "takeover"
+  std::string task, agent;
+  SourceLoc loc, task_loc, agent_loc, time_loc;
+  double time = 0;  // seconds; NaN when the file gives no number
+};
+
 /// One replayed execution event and the windows after it (`tcc plan --dispatch`).
 struct DispatchStep {
   std::string event;  // "done" or "takeover"

@@ -46,4 +46,33 @@ struct Stn {
   StnConstraint& AddConstraint(int from, int to, double min, double max, std::string origin = {});
 };
 
+/// An edge of an STN's distance graph: t(to) - t(from) <= weight (seconds).
+struct StnDistanceEdge {
+  int from = 0;
+  int to = 0;
+  double weight = 0;
+  int constraint = -1;  // the constraint behind the edge; -1 for a derived edge
+  std::string bound;    // on a negative cycle: that constraint's bound, "t(b) - t(a) <= 4 s"
+};
+
+/// A cycle of negative total weight: its constraints cannot all hold.
+struct StnCycle {
+  std::vector<StnDistanceEdge> edges;  // edges[i].to == edges[i+1].from
+  double weight = 0;
+};
+
+/// What solving an STN found (`tcc stn solve`), in seconds: both schedules, or a negative cycle.
+struct StnSolution {
+  bool consistent = false;
+  /// Per event when consistent: the earliest and latest times (-inf / +inf when unbounded).
+  std::vector<double> earliest, latest;
+  StnCycle cycle;  // when inconsistent
+};
+
+/// The minimal dispatchable network of an STN: edges sorted by (from, to), at most one per
+/// ordered pair of events.
+struct DispatchableStn {
+  std::vector<StnDistanceEdge> edges;
+};
+
 }  // namespace tcc::model
