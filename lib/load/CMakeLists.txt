@@ -3,5 +3,6 @@ tcc_add_library(load
           fuzzy_formula_parser.cpp fuzzy_parse.cpp fuzzy_rule_parser.cpp fuzzy_yaml.cpp json_tree.cpp
           mesh.cpp project_loader.cpp readers.cpp skill_reader.cpp teaching_masters.cpp teaching_parts.cpp
           schedule_reader.cpp teaching_reader.cpp teaching_states.cpp workflow_reader.cpp
+          dispatch_reader.cpp fuzzy_files.cpp input_file.cpp stn_reader.cpp
   PUBLIC_DEPS tcc::model
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)

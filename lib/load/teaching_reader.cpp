@@ -245,4 +245,17 @@ std::optional<TeachingImport> ReadTeachingTasks(const Node& root,
 
 std::string TeachingIdentifier(std::string_view name) { return teaching::ToIdentifier(name); }
 
+void AddTeachingImport(model::Project& project, const TeachingImport& imported) {
+  // The file's own definitions shadow the library's, as they do when the output is loaded.
+  auto shadowed = [&](const auto& list, const std::string& name) {
+    return std::any_of(list.begin(), list.end(), [&](const auto& x) { return x.name == name; });
+  };
+  std::erase_if(project.skills,
+                [&](const model::Skill& s) { return shadowed(imported.skills, s.name); });
+  std::erase_if(project.masters,
+                [&](const model::ModelMaster& m) { return shadowed(imported.masters, m.name); });
+  project.skills.insert(project.skills.end(), imported.skills.begin(), imported.skills.end());
+  project.masters.insert(project.masters.end(), imported.masters.begin(), imported.masters.end());
+}
+
 }  // namespace tcc::load

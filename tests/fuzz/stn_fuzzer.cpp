@@ -5,7 +5,7 @@
 #include <string>
 
 #include "tcc/load/document.h"
-#include "tcc/pipeline/stn.h"
+#include "tcc/load/stn.h"
 #include "tcc/plan/dispatchable.h"
 #include "tcc/plan/stn_solver.h"
 
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       sources.AddBuffer("s.json", std::string(reinterpret_cast<const char*>(data), size));
   std::optional<tcc::model::Node> root = tcc::load::ParseJson(sources, f, diags);
   if (!root) return 0;
-  std::optional<tcc::model::Stn> stn = tcc::pipeline::ReadStn(*root, diags);
+  std::optional<tcc::model::Stn> stn = tcc::load::ReadStn(*root, diags);
   if (!stn) return 0;
   std::optional<tcc::plan::StnSolveResult> solved = tcc::plan::SolveStn(*stn, {}, diags);
   if (solved && solved->schedule.consistent && stn->events.size() <= 64) {

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "tcc/model/fuzzy.h"
+#include "tcc/model/selection.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
@@ -47,5 +49,19 @@ struct FldRow {
 /// or a token that is not a number is an error (fld-syntax).
 std::optional<std::vector<FldRow>> ReadFld(const SourceManager& sources, FileId file, size_t inputs,
                                            DiagnosticEngine& diags);
+
+/// Reads a rule base by its extension (.fll, .fis, .yaml). `std:rulebases/x.fll` names a file of
+/// the standard library compiled into tcc. An unreadable file is a fatal diagnostic.
+std::optional<model::FuzzyEngine> LoadFuzzyEngine(const std::string& path, SourceManager& sources,
+                                                  DiagnosticEngine& diags);
+
+/// The rule base a selection candidate's `infer:` names, its path relative to the file that
+/// names it (\p sources knows it by spec.loc).
+std::optional<model::FuzzyEngine> LoadRuleBase(const model::InferSpec& spec, SourceManager& sources,
+                                               DiagnosticEngine& diags);
+
+/// Reads the FLD data file \p path (`std:` as for LoadFuzzyEngine) with ReadFld.
+std::optional<std::vector<FldRow>> LoadFld(const std::string& path, size_t inputs,
+                                           SourceManager& sources, DiagnosticEngine& diags);
 
 }  // namespace tcc::load

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tcc/model/node.h"
+#include "tcc/model/project.h"
 #include "tcc/model/skill.h"
 #include "tcc/support/diagnostic_engine.h"
 
@@ -46,5 +47,9 @@ std::optional<TeachingImport> ReadTeachingTasks(const model::Node& root,
 
 /// The tcc identifier made from a plugin name: "pick and place" -> "pick_and_place".
 std::string TeachingIdentifier(std::string_view name);
+
+/// Adds the imported skills and masters to \p project (the standard library, say), replacing
+/// its own of the same names, as the written file's definitions will when it is loaded.
+void AddTeachingImport(model::Project& project, const TeachingImport& imported);
 
 }  // namespace tcc::load

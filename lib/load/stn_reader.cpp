@@ -2,11 +2,11 @@
 #include <unordered_map>
 
 #include "tcc/load/document.h"
-#include "tcc/pipeline/stn.h"
+#include "tcc/load/stn.h"
 #include "tcc/support/file_system.h"
 #include "tcc/support/strings.h"
 
-namespace tcc::pipeline {
+namespace tcc::load {
 
 namespace {
 
@@ -213,4 +213,4 @@ std::optional<model::Stn> LoadStnFile(const std::string& path, SourceManager& so
   return ReadStn(*root, diags);
 }
 
-}  // namespace tcc::pipeline
+}  // namespace tcc::load
