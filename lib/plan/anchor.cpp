@@ -9,6 +9,8 @@
 
 namespace tcc::plan {
 
+using model::Anchoring;
+using model::Footprint;
 using model::Location;
 using model::PartTemplate;
 
@@ -262,6 +264,28 @@ std::optional<Anchoring> Anchor(const model::Project& project, const model::Worl
   }
   PlaceGoals(project, a, diags);
   return a;
+}
+
+model::Project ApplyAnchoring(const model::Project& project, const model::WorldModel& world,
+                              const Anchoring& anchoring) {
+  model::Project out = project;
+  for (size_t i = 0; i < project.templates.size(); ++i) {
+    const model::PartTemplate& t = project.templates[i];
+    const model::TemplateAnchor& ta = anchoring.templates[i];
+    int index = out.FindPart(t.part);
+    if (index < 0) continue;
+    model::Part& part = out.parts[index];
+    if (ta.perceived >= 0) {
+      const model::PerceivedPart& p = world.parts[ta.perceived];
+      part.start = p.pose;
+      part.start_loc = p.pose_loc;
+    }
+    if (ta.goal) {
+      part.pose = *ta.goal;
+      part.pose_loc = t.goal->loc;
+    }
+  }
+  return out;
 }
 
 }  // namespace tcc::plan

@@ -76,4 +76,11 @@ std::optional<DispatchableNetwork> MinimalDispatchableNetwork(const DistanceGrap
   return MinimalDispatchableNetwork(*apsp);
 }
 
+model::DispatchableStn DispatchableStnOf(const DispatchableNetwork& network) {
+  model::DispatchableStn out;
+  for (const DistanceEdge& e : network.edges)
+    out.edges.push_back({e.from, e.to, TicksToSeconds(e.weight), e.constraint, {}});
+  return out;
+}
+
 }  // namespace tcc::plan

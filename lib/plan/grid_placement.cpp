@@ -7,10 +7,10 @@
 namespace tcc::plan {
 
 std::optional<GridPlacement> PlaceOnGrid(const model::Location& region,
-                                         const std::vector<Footprint>& footprints) {
+                                         const std::vector<model::Footprint>& footprints) {
   GridPlacement grid;
   if (!region.is_region()) return std::nullopt;
-  for (const Footprint& f : footprints) {
+  for (const model::Footprint& f : footprints) {
     grid.cell_x = std::max(grid.cell_x, f.x);
     grid.cell_y = std::max(grid.cell_y, f.y);
   }

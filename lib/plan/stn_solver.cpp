@@ -71,6 +71,19 @@ std::string DescribeBound(const model::Stn& stn, const DistanceEdge& edge) {
   return c.origin.empty() ? text : c.origin + ": " + text;
 }
 
+model::StnSolution StnSolutionOf(const model::Stn& stn, const StnSchedule& schedule) {
+  model::StnSolution out;
+  out.consistent = schedule.consistent;
+  for (Ticks t : schedule.earliest) out.earliest.push_back(TicksToSeconds(t));
+  for (Ticks t : schedule.latest) out.latest.push_back(TicksToSeconds(t));
+  for (const DistanceEdge& e : schedule.cycle.edges) {
+    out.cycle.edges.push_back(
+        {e.from, e.to, TicksToSeconds(e.weight), e.constraint, DescribeBound(stn, e)});
+  }
+  out.cycle.weight = TicksToSeconds(schedule.cycle.weight);
+  return out;
+}
+
 namespace {
 
 constexpr size_t kMaxCycleNotes = 100;

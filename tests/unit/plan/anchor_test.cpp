@@ -11,6 +11,8 @@
 
 using namespace tcc;        // NOLINT(google-build-using-namespace): test file
 using namespace tcc::plan;  // NOLINT(google-build-using-namespace): test file
+using model::Anchoring;
+using model::Footprint;
 using model::Location;
 using model::Vec3;
 

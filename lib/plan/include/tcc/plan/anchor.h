@@ -28,11 +28,6 @@ CostMatrix AnchorCosts(const model::Ontology& ontology,
                        const std::vector<model::PartTemplate>& templates,
                        const model::WorldModel& world);
 
-/// A footprint (x by y, metres) to place.
-struct Footprint {
-  double x = 0, y = 0;
-};
-
 struct GridPlacement {
   int columns = 0, rows = 0;           // of the grid the region holds
   double cell_x = 0, cell_y = 0;       // the uniform cell: the largest footprint
@@ -44,31 +39,19 @@ struct GridPlacement {
 /// (-x, -y) corner in the order given. Footprints never overlap and keep the clearance.
 /// nullopt when they do not all fit.
 std::optional<GridPlacement> PlaceOnGrid(const model::Location& region,
-                                         const std::vector<Footprint>& footprints);
-
-struct TemplateAnchor {
-  int perceived = -1;               // index into the world's parts, -1 when not served
-  double distance = 0;              // to the template location's reference point
-  std::optional<model::Pose> goal;  // the placement (area goals) or the goal pose
-  Footprint footprint;              // used by the grid planner (area goals only)
-};
-
-struct Anchoring {
-  bool complete = false;
-  double cost = 0;                        // total distance, when complete
-  std::vector<TemplateAnchor> templates;  // parallel to Project::templates
-  /// When incomplete: the templates some maximum matching leaves out, the perceived parts
-  /// they can use between them, and how many of them cannot be served.
-  std::vector<int> unserved;
-  std::vector<int> usable;
-  int shortfall = 0;
-};
+                                         const std::vector<model::Footprint>& footprints);
 
 /// Checks the world's types against the ontology, solves the assignment and places the area
 /// goals. Reports anchor-incomplete (one error per unserved template, with notes on what was
 /// perceived near it), type, footprint and placement errors; nullopt when the world's types
 /// are wrong. An incomplete anchoring is returned (complete = false) after its errors.
-std::optional<Anchoring> Anchor(const model::Project& project, const model::WorldModel& world,
-                                DiagnosticEngine& diags);
+std::optional<model::Anchoring> Anchor(const model::Project& project,
+                                       const model::WorldModel& world, DiagnosticEngine& diags);
+
+/// A copy of \p project in which each anchored template's part starts at the perceived pose
+/// (`start`, with the world file's location) and is assembled at its goal pose, when it has
+/// one (`pose`: a precise goal or the grid placement).
+model::Project ApplyAnchoring(const model::Project& project, const model::WorldModel& world,
+                              const model::Anchoring& anchoring);
 
 }  // namespace tcc::plan

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "tcc/model/stn.h"
 #include "tcc/plan/apsp.h"
 #include "tcc/plan/distance_graph.h"
 
@@ -33,6 +34,9 @@ DispatchableNetwork MinimalDispatchableNetwork(const DistanceMatrix& apsp);
 
 /// Floyd–Warshall, then the above; nullopt when the network is inconsistent.
 std::optional<DispatchableNetwork> MinimalDispatchableNetwork(const DistanceGraph& graph);
+
+/// \p network's edges in seconds (what `tcc stn solve --dispatchable` prints).
+model::DispatchableStn DispatchableStnOf(const DispatchableNetwork& network);
 
 struct TimeWindow {
   Ticks lower = -kInfinity;

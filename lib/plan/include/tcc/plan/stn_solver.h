@@ -82,4 +82,7 @@ void ReportNegativeCycle(const model::Stn& stn, const NegativeCycle& cycle,
 /// "t(b) - t(a) <= 4" or "t(b) - t(a) >= 3" for the bound behind \p edge (seconds).
 std::string DescribeBound(const model::Stn& stn, const DistanceEdge& edge);
 
+/// \p schedule of \p stn in seconds: the windows, or the cycle with each edge's bound described.
+model::StnSolution StnSolutionOf(const model::Stn& stn, const StnSchedule& schedule);
+
 }  // namespace tcc::plan

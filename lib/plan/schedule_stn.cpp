@@ -8,7 +8,7 @@
 
 #include "schedule_build.h"
 
-namespace tcc::pipeline {
+namespace tcc::plan {
 
 namespace {
 
@@ -174,4 +174,4 @@ bool SolveWindows(const model::Project& p, PlanBuild& b, DiagnosticEngine& diags
   return true;
 }
 
-}  // namespace tcc::pipeline
+}  // namespace tcc::plan

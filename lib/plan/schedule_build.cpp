@@ -5,11 +5,12 @@
 #include <cmath>
 #include <functional>
 
+#include "tcc/plan/assembly_plan.h"
 #include "tcc/plan/sequence.h"
 #include "tcc/plan/stn_solver.h"
 #include "tcc/support/strings.h"
 
-namespace tcc::pipeline {
+namespace tcc::plan {
 
 namespace {
 
@@ -75,9 +76,8 @@ std::vector<const model::WorkflowNode*> RunOrder(const model::Workflow& wf) {
 
 // Checks the workflow's order against the precedence graph; *fixed = the order when the
 // workflow runs every task exactly once.
-bool CheckWorkflowOrder(const AssemblyAnalysis& a, std::vector<int>* fixed,
-                        DiagnosticEngine& diags) {
-  const model::Project& p = *a.project;
+bool CheckWorkflowOrder(const model::Project& p, const model::PrecedenceGraph& precedence,
+                        std::vector<int>* fixed, DiagnosticEngine& diags) {
   if (!p.workflow) return true;
   std::vector<const model::WorkflowNode*> nodes = RunOrder(*p.workflow);
   std::vector<int> pos(p.tasks.size(), -1);
@@ -92,7 +92,7 @@ bool CheckWorkflowOrder(const AssemblyAnalysis& a, std::vector<int>* fixed,
       pos[t] = static_cast<int>(order.size()), order.push_back(t);
   }
   bool ok = true;
-  for (const model::PrecedenceEdge& e : a.precedence.edges) {
+  for (const model::PrecedenceEdge& e : precedence.edges) {
     if (e.implied || pos[e.before] < 0 || pos[e.after] < 0 || pos[e.before] < pos[e.after])
       continue;
     // The first node of each task (the one that fixed its position).
@@ -129,24 +129,24 @@ std::string ToolOf(const model::Project& p, const model::ScheduleSpec& spec, int
   return "";
 }
 
-plan::SequenceProblem SequenceProblemOf(const AssemblyAnalysis& a, const PlanBuild& b,
-                                        SequenceCost cost) {
-  const model::Project& p = *a.project;
+plan::SequenceProblem SequenceProblemOf(const model::Project& p,
+                                        const std::vector<model::TaskGeometry>& geometry,
+                                        const PlanBuild& b, SequenceObjective cost) {
   plan::SequenceProblem sp;
   int n = static_cast<int>(p.tasks.size());
   sp.task_count = n;
   sp.predecessors = b.predecessors;
-  if (cost != SequenceCost::kToolChanges && cost != SequenceCost::kTravel) return sp;
+  if (cost != SequenceObjective::kToolChanges && cost != SequenceObjective::kTravel) return sp;
   sp.transition.assign(static_cast<size_t>(n + 1) * n, 0.0);
   std::vector<std::string> tools(n);
   std::vector<const model::TaskGeometry*> geo(n, nullptr);
   for (int t = 0; t < n; ++t) tools[t] = ToolOf(p, b.spec, t);
-  for (const model::TaskGeometry& g : a.inference.tasks)
+  for (const model::TaskGeometry& g : geometry)
     if (g.task >= 0 && g.task < n && g.has_frame) geo[g.task] = &g;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       double c = 0;
-      if (cost == SequenceCost::kToolChanges)
+      if (cost == SequenceObjective::kToolChanges)
         c = !tools[i].empty() && !tools[j].empty() && tools[i] != tools[j] ? 1 : 0;
       else if (geo[i] && geo[j])
         c = (geo[i]->frame.position - geo[j]->frame.position).norm();
@@ -156,15 +156,15 @@ plan::SequenceProblem SequenceProblemOf(const AssemblyAnalysis& a, const PlanBui
   return sp;
 }
 
-const char* CostName(SequenceCost c) {
+const char* CostName(SequenceObjective c) {
   switch (c) {
-    case SequenceCost::kToolChanges:
+    case SequenceObjective::kToolChanges:
       return "tool_changes";
-    case SequenceCost::kTravel:
+    case SequenceObjective::kTravel:
       return "travel";
-    case SequenceCost::kMakespan:
+    case SequenceObjective::kMakespan:
       return "makespan";
-    case SequenceCost::kNone:
+    case SequenceObjective::kNone:
       break;
   }
   return "none";
@@ -233,10 +233,13 @@ bool BuildAllocation(const model::Project& p, PlanBuild& b, DiagnosticEngine& di
   return ok;
 }
 
+// The plan without the state that built it.
+model::Plan Finished(PlanBuild& b) { return std::move(static_cast<model::Plan&>(b)); }
+
 // The allocation's order and agents as the schedule's sequence.
-void ApplyAllocation(const plan::AllocationResult& r, SequenceCost cost, PlanBuild& b) {
+void ApplyAllocation(const plan::AllocationResult& r, SequenceObjective cost, PlanBuild& b) {
   b.agent_of = r.agent;
-  if (cost == SequenceCost::kMakespan && b.sequence.method != "workflow") {
+  if (cost == SequenceObjective::kMakespan && b.sequence.method != "workflow") {
     b.sequence.order = r.order;
     b.sequence.cost = "makespan";
     b.sequence.value = plan::TicksToSeconds(r.makespan_max);
@@ -249,7 +252,7 @@ void ApplyAllocation(const plan::AllocationResult& r, SequenceCost cost, PlanBui
 
 }  // namespace
 
-void AgentDuration(const model::Project& p, const PlanBuild& b, int t, int a, double* lo,
+void AgentDuration(const model::Project& p, const model::Plan& b, int t, int a, double* lo,
                    double* hi) {
   std::string type(model::TaskTypeName(p.tasks[t].type));
   bool human = b.agents[a].kind == "human";
@@ -262,15 +265,17 @@ void AgentDuration(const model::Project& p, const PlanBuild& b, int t, int a, do
   if (it != d.end()) *lo = it->second.lo, *hi = it->second.hi;
 }
 
-std::optional<PlanBuild> BuildPlan(const AssemblyAnalysis& a, const ScheduleOptions& options,
-                                   bool with_schedule, DiagnosticEngine& diags) {
-  if (!a.project || !a.precedence.acyclic()) return std::nullopt;
-  const model::Project& p = *a.project;
+std::optional<model::Plan> BuildPlan(const model::Project& p,
+                                     const model::PrecedenceGraph& precedence,
+                                     const std::vector<model::TaskGeometry>& geometry,
+                                     const PlanOptions& options, DiagnosticEngine& diags) {
+  if (!precedence.acyclic()) return std::nullopt;
+  bool with_schedule = options.schedule;
   PlanBuild b;
   b.spec = p.schedule;
   b.predecessors.assign(p.tasks.size(), {});
   b.predecessor_why.assign(p.tasks.size(), {});
-  for (const model::PrecedenceEdge& e : a.precedence.edges) {
+  for (const model::PrecedenceEdge& e : precedence.edges) {
     if (e.implied) continue;
     b.predecessors[e.after].push_back(e.before);
     std::string why = "precedence";
@@ -288,15 +293,16 @@ std::optional<PlanBuild> BuildPlan(const AssemblyAnalysis& a, const ScheduleOpti
   }
   bool ok = ResolveSpec(p, b.spec, diags);
   std::vector<int> fixed;
-  ok &= CheckWorkflowOrder(a, &fixed, diags);
+  ok &= CheckWorkflowOrder(p, precedence, &fixed, diags);
   if (!ok) return std::nullopt;
-  plan::SequenceProblem sp = SequenceProblemOf(a, b, options.cost);
+  plan::SequenceProblem sp = SequenceProblemOf(p, geometry, b, options.cost);
   b.sequence.cost = CostName(options.cost);
   if (!fixed.empty()) {
     b.sequence.order = fixed;
     b.sequence.method = "workflow";
-    b.sequence.exact = options.cost == SequenceCost::kNone;
-  } else if (options.cost == SequenceCost::kNone || options.cost == SequenceCost::kMakespan) {
+    b.sequence.exact = options.cost == SequenceObjective::kNone;
+  } else if (options.cost == SequenceObjective::kNone ||
+             options.cost == SequenceObjective::kMakespan) {
     b.sequence.order = plan::TopologicalOrder(sp);
     b.sequence.method = "topological";
   } else {
@@ -305,19 +311,20 @@ std::optional<PlanBuild> BuildPlan(const AssemblyAnalysis& a, const ScheduleOpti
     b.sequence.method = r.exact ? "dp" : "heuristic";
     b.sequence.exact = r.exact;
   }
-  if (options.cost == SequenceCost::kToolChanges || options.cost == SequenceCost::kTravel)
+  if (options.cost == SequenceObjective::kToolChanges || options.cost == SequenceObjective::kTravel)
     b.sequence.value = plan::SequenceCost(sp, b.sequence.order);
-  if (!with_schedule && options.cost != SequenceCost::kMakespan) return b;
+  if (!with_schedule && options.cost != SequenceObjective::kMakespan) return Finished(b);
   if (!BuildAllocation(p, b, diags)) return std::nullopt;
+  b.allowed = b.allocation.allowed;
   plan::AllocationResult r =
-      options.cost == SequenceCost::kMakespan && b.sequence.method != "workflow"
+      options.cost == SequenceObjective::kMakespan && b.sequence.method != "workflow"
           ? plan::AllocateAndOrder(b.allocation, options.allocation)
           : plan::AllocateForOrder(b.allocation, b.sequence.order, options.allocation);
   if (!r.feasible) return std::nullopt;
   ApplyAllocation(r, options.cost, b);
-  if (!with_schedule) return b;
+  if (!with_schedule) return Finished(b);
   if (!SolveWindows(p, b, diags)) return std::nullopt;
-  return b;
+  return Finished(b);
 }
 
-}  // namespace tcc::pipeline
+}  // namespace tcc::plan

@@ -1,11 +1,10 @@
-// The anchoring pipeline on examples/kitting and on in-memory workflows: reading the new keys,
-// anchoring, and the anchored project copy (perceived poses as start poses).
-#include "tcc/pipeline/anchor.h"
-
+// Anchoring on examples/kitting and on in-memory workflows: the world files read by lib/load,
+// the anchoring, and the anchored project copy (perceived poses as start poses).
 #include <catch2/catch.hpp>
 
 #include "tcc/load/project_loader.h"
 #include "tcc/load/world.h"
+#include "tcc/plan/anchor.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
@@ -18,35 +17,32 @@ std::optional<model::Project> LoadKitting(SourceManager& sources, DiagnosticEngi
   return load::LoadProject(kKitting + "workflow.yaml", options, sources, diags);
 }
 
-}  // namespace
+struct Anchored {
+  model::WorldModel world;
+  model::Anchoring anchoring;
+};
 
-TEST_CASE("kitting: the workflow reads ontology, layout, templates and world",
-          "[pipeline][anchor]") {
-  SourceManager sources;
-  DiagnosticEngine diags;
-  std::optional<model::Project> project = LoadKitting(sources, diags);
-  REQUIRE(project);
-  REQUIRE(diags.error_count() == 0);
-  CHECK(project->ontology.nodes.size() == 7);
-  CHECK(project->ontology.IsA(project->ontology.Find("hdmi"), project->ontology.Find("connector")));
-  REQUIRE(project->templates.size() == 3);
-  const model::PartTemplate& rj45 = project->templates[0];
-  CHECK(rj45.location.kind == model::Location::Kind::kArea);
-  CHECK(rj45.location.layout_name == "bench");
-  CHECK(rj45.location.size.x() == Approx(0.4));
-  REQUIRE(rj45.goal);
-  CHECK(rj45.goal->clearance == Approx(0.005));
-  CHECK(project->world.size() > 0);
-  CHECK(project->world.find("world_complete.yaml") != std::string::npos);
+// The world file \p path, else the workflow's `world:`, and the project's templates anchored
+// to it.
+std::optional<Anchored> AnchorTo(const model::Project& project, const std::string& path,
+                                 SourceManager& sources, DiagnosticEngine& diags) {
+  std::optional<model::WorldModel> world =
+      path.empty() ? load::LoadWorldFile(project.world, project.world_loc, sources, diags)
+                   : load::LoadWorldFile(path, {}, sources, diags);
+  if (!world) return std::nullopt;
+  std::optional<model::Anchoring> anchoring = plan::Anchor(project, *world, diags);
+  if (!anchoring) return std::nullopt;
+  return Anchored{std::move(*world), std::move(*anchoring)};
 }
 
-TEST_CASE("kitting: anchoring and the anchored project", "[pipeline][anchor]") {
+}  // namespace
+
+TEST_CASE("kitting: anchoring and the anchored project", "[plan][anchor]") {
   SourceManager sources;
   DiagnosticEngine diags;
   std::optional<model::Project> project = LoadKitting(sources, diags);
   REQUIRE(project);
-  std::optional<pipeline::AnchoredProject> anchored =
-      pipeline::AnchorProject(*project, "", sources, diags);
+  std::optional<Anchored> anchored = AnchorTo(*project, "", sources, diags);
   REQUIRE(anchored);
   REQUIRE(anchored->anchoring.complete);
   CHECK(diags.error_count() == 0);
@@ -58,7 +54,7 @@ TEST_CASE("kitting: anchoring and the anchored project", "[pipeline][anchor]") {
   CHECK(perceived(1) == "conn_3");
   CHECK(perceived(2) == "conn_2");
 
-  model::Project applied = pipeline::ApplyAnchoring(*project, *anchored);
+  model::Project applied = plan::ApplyAnchoring(*project, anchored->world, anchored->anchoring);
   const model::Part& part = applied.parts[applied.FindPart("rj45")];
   REQUIRE(part.start);
   CHECK(part.start->position.x() == Approx(0.32));
@@ -71,33 +67,20 @@ TEST_CASE("kitting: anchoring and the anchored project", "[pipeline][anchor]") {
   CHECK_FALSE(project->parts[project->FindPart("rj45")].start);
 }
 
-TEST_CASE("kitting: the world without the USB-A connector", "[pipeline][anchor]") {
+TEST_CASE("kitting: the world without the USB-A connector", "[plan][anchor]") {
   SourceManager sources;
   DiagnosticEngine diags;
   std::optional<model::Project> project = LoadKitting(sources, diags);
   REQUIRE(project);
-  std::optional<pipeline::AnchoredProject> anchored =
-      pipeline::AnchorProject(*project, kKitting + "world_missing.yaml", sources, diags);
+  std::optional<Anchored> anchored =
+      AnchorTo(*project, kKitting + "world_missing.yaml", sources, diags);
   REQUIRE(anchored);
   CHECK_FALSE(anchored->anchoring.complete);
   CHECK(anchored->anchoring.unserved == std::vector<int>{1});
   CHECK(diags.error_count() == 1);
 }
 
-TEST_CASE("world files: malformed entries are located errors", "[pipeline][anchor]") {
-  InMemoryFileSystem fs;
-  fs.Add("w.yaml",
-         "tcc: 1\nperceived:\n  a: {type: rj45}\n  b: {type: x, pose: {position: [1, 2]}}\n"
-         "  1c: {type: y, pose: {}}\n");
-  SourceManager sources;
-  DiagnosticEngine diags;
-  std::optional<model::WorldModel> w = load::LoadWorldFile("w.yaml", {}, sources, diags, &fs);
-  CHECK_FALSE(w);
-  CHECK(diags.error_count() == 3);
-  for (const Diagnostic& d : diags.Sorted()) CHECK(d.loc.line > 0);
-}
-
-TEST_CASE("inline regions, precise poses and volumes", "[pipeline][anchor]") {
+TEST_CASE("inline regions, precise poses and volumes", "[plan][anchor]") {
   InMemoryFileSystem fs;
   fs.Add("p/workflow.yaml",
          "tcc: 1\nname: x\nworld: w.yaml\n"
@@ -127,7 +110,7 @@ TEST_CASE("inline regions, precise poses and volumes", "[pipeline][anchor]") {
   std::optional<model::WorldModel> world =
       load::LoadWorldFile(project->world, project->world_loc, sources, diags, &fs);
   REQUIRE(world);
-  std::optional<plan::Anchoring> a = plan::Anchor(*project, *world, diags);
+  std::optional<model::Anchoring> a = plan::Anchor(*project, *world, diags);
   REQUIRE(a);
   REQUIRE(a->complete);
   // g1 (any gear, at a precise pose: any distance) takes c or a; g2 (red, in the volume) can
