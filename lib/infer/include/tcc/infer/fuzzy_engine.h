@@ -3,9 +3,11 @@
 // integration grid (spec/fuzzy.md "Evaluation").
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,5 +68,15 @@ struct FuzzyEvaluation {
 std::optional<FuzzyEvaluation> EvaluateFuzzyEngine(const model::FuzzyEngine& engine,
                                                    const std::map<std::string, double>& inputs,
                                                    const SourceLoc& where, DiagnosticEngine& diags);
+
+/// Evaluates \p e on every point of fuzzylite's grid (`-values N -scope EachVariable`): input i
+/// takes min + k * (max - min) / (N - 1) for k = 0..N-1, the last input fastest. \p visit gets
+/// each point's inputs followed by its outputs.
+void EvaluateGrid(FuzzyEvaluator& e, int n,
+                  const std::function<void(std::span<const double>)>& visit);
+
+/// Evaluates \p e at the first values, one per input (more are ignored); \p row gets those
+/// inputs followed by the outputs.
+void EvaluatePoint(FuzzyEvaluator& e, std::span<const double> values, std::vector<double>& row);
 
 }  // namespace tcc::infer

@@ -1,4 +1,6 @@
-#include "tcc/pipeline/task_context.h"
+// The task contexts: geometry and frames per task, skill selection by the selection rules, and
+// process parameters from the selected candidates' rule bases.
+#include "tcc/infer/task_context.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +12,9 @@
 #include "tcc/infer/fuzzy_engine.h"
 #include "tcc/model/expr_lang.h"
 #include "tcc/model/units.h"
-#include "tcc/pipeline/fuzzy.h"
 #include "tcc/support/strings.h"
 
-namespace tcc::pipeline {
+namespace tcc::infer {
 
 namespace {
 
@@ -33,9 +34,8 @@ const std::map<std::string, Type>& ContextTypes() {
          {"clearance", "peg_diameter", "hole_diameter", "insertion_length", "approach"})
       t[n] = Type{ValueKind::kScalar, model::dim::kLength};
     t["direction"] = Type{ValueKind::kVec3, model::dim::kNone};
-    for (const char* n :
-         {"task_frame", "grasp", "placed_grasp", "target_frame", "start_frame", "placed_frame",
-          "tool_station"})
+    for (const char* n : {"task_frame", "grasp", "placed_grasp", "target_frame", "start_frame",
+                          "placed_frame", "tool_station"})
       t[n] = Type{ValueKind::kPose, {}};
     for (const char* n : {"part_name", "tool_name"}) t[n] = Type{ValueKind::kString, {}};
     t["insertion_force"] = Type{ValueKind::kScalar, model::dim::kForce};
@@ -177,6 +177,14 @@ model::TaskContext BaseContext(const model::Project& project, const model::Task&
   return ctx;
 }
 
+// The candidate SelectSkills chose for \p task, or nullptr.
+const model::SkillCandidate* Selected(const model::Project& project, const model::Task& task,
+                                      const TaskContextInfo& info) {
+  if (info.candidate < 0) return nullptr;
+  const model::SelectionRule* rule = project.FindSelection(model::TaskTypeName(task.type));
+  return rule ? &rule->candidates[info.candidate] : nullptr;
+}
+
 // Unit conversions between SI and a rule-base variable's declared unit.
 struct VarUnit {
   double scale = 1;
@@ -190,17 +198,19 @@ VarUnit UnitOf(const model::FuzzyVariable& v) {
   return u;
 }
 
+// The contexts are built in two passes, so that the rule bases can be loaded in between: the
+// selection (the `when` predicates need no rule base), then each selected candidate applied.
 class ContextBuilder {
  public:
-  ContextBuilder(const AssemblyAnalysis& a, SourceManager& sources, DiagnosticEngine& diags)
-      : project_(*a.project), analysis_(a), sources_(sources), diags_(diags) {}
+  ContextBuilder(const model::Project& project, DiagnosticEngine& diags)
+      : project_(project), diags_(diags) {}
 
-  TaskContexts Run() {
+  TaskContexts Run(const std::vector<model::TaskGeometry>& geometry) {
     TaskContexts out;
     for (size_t i = 0; i < project_.tasks.size(); ++i) {
       const model::Task& task = project_.tasks[i];
       const model::TaskGeometry* geo = nullptr;
-      for (const model::TaskGeometry& g : analysis_.inference.tasks) {
+      for (const model::TaskGeometry& g : geometry) {
         if (g.task == static_cast<int>(i)) geo = &g;
       }
       TaskContextInfo info;
@@ -209,6 +219,16 @@ class ContextBuilder {
       out.tasks[task.name] = std::move(info);
     }
     return out;
+  }
+
+  void ApplyAll(const RuleBases& rule_bases, TaskContexts& contexts) {
+    rule_bases_ = &rule_bases;
+    for (const model::Task& task : project_.tasks) {
+      auto it = contexts.tasks.find(task.name);
+      if (it == contexts.tasks.end()) continue;
+      if (const model::SkillCandidate* c = Selected(project_, task, it->second))
+        Apply(task, *c, it->second);
+    }
   }
 
  private:
@@ -300,7 +320,11 @@ class ContextBuilder {
       }
       if (trial.result == model::CandidateTrial::Result::kMatched) {
         chosen = true;
-        Apply(task, c, info);
+        info.candidate = static_cast<int>(&c - rule->candidates.data());
+        model::TaskContext& ctx = info.context;
+        ctx.skill = c.skill;
+        ctx.selection_reason = (c.when.literal ? c.when.literal->ToString() : c.when.text);
+        if (!c.why.empty()) ctx.selection_reason += ": " + c.why;
       } else {
         info.context.rejected.emplace_back(
             c.when.loc, "candidate " + Quote(c.skill) + " does not apply: " +
@@ -312,11 +336,9 @@ class ContextBuilder {
     }
   }
 
+  // The selected candidate's process parameters and parameter sources.
   void Apply(const model::Task& task, const model::SkillCandidate& c, TaskContextInfo& info) {
     model::TaskContext& ctx = info.context;
-    ctx.skill = c.skill;
-    ctx.selection_reason = (c.when.literal ? c.when.literal->ToString() : c.when.text);
-    if (!c.why.empty()) ctx.selection_reason += ": " + c.why;
     if (c.infer) Infer(task, *c.infer, info);
     for (const model::Argument& a : c.params) {
       const model::Expr* e = Checked(a.value, nullptr, "parameter source " + Quote(a.name));
@@ -324,21 +346,10 @@ class ContextBuilder {
     }
   }
 
+  // nullptr when the rule base could not be loaded (reported then).
   const model::FuzzyEngine* Engine(const model::InferSpec& spec) {
-    auto it = engines_.find(spec.rulebase);
-    if (it != engines_.end()) return it->second ? &*it->second : nullptr;
-    // A relative path is relative to the file that names it, as every file reference is.
-    std::string path = spec.rulebase;
-    namespace fs = std::filesystem;
-    std::string from = spec.loc.valid() ? sources_.path(spec.loc.file) : "";
-    if (path.rfind("std:", 0) != 0 && fs::path(path).is_relative() && !from.empty() &&
-        from.rfind("std:", 0) != 0) {
-      path = (fs::path(from).parent_path() / path).lexically_normal().generic_string();
-    }
-    std::optional<model::FuzzyEngine> e = LoadFuzzyEngine(path, sources_, diags_);
-    auto& slot = engines_[spec.rulebase];
-    if (e) slot = std::move(*e);
-    return slot ? &*slot : nullptr;
+    auto it = rule_bases_->find(spec.rulebase);
+    return it != rule_bases_->end() && it->second ? &*it->second : nullptr;
   }
 
   void Infer(const model::Task& task, const model::InferSpec& spec, TaskContextInfo& info) {
@@ -415,13 +426,11 @@ class ContextBuilder {
   }
 
   const model::Project& project_;
-  const AssemblyAnalysis& analysis_;
   std::set<std::string> reported_;
-  SourceManager& sources_;
   DiagnosticEngine& diags_;
   std::vector<std::unique_ptr<model::Symbol>> scratch_;
   std::map<std::string, std::unique_ptr<model::Expr>> checked_;
-  std::map<std::string, std::optional<model::FuzzyEngine>> engines_;
+  const RuleBases* rule_bases_ = nullptr;
 };
 
 }  // namespace
@@ -432,10 +441,34 @@ std::map<std::string, model::TaskContext> TaskContexts::ForResolve() const {
   return out;
 }
 
-TaskContexts BuildTaskContexts(const AssemblyAnalysis& analysis, SourceManager& sources,
-                               DiagnosticEngine& diags) {
-  if (!analysis.project) return {};
-  return ContextBuilder(analysis, sources, diags).Run();
+std::map<std::string, model::TaskSelection> TaskContexts::Selections() const {
+  std::map<std::string, model::TaskSelection> out;
+  for (const auto& [name, info] : tasks) out[name] = info.selection;
+  return out;
 }
 
-}  // namespace tcc::pipeline
+TaskContexts SelectSkills(const model::Project& project,
+                          const std::vector<model::TaskGeometry>& geometry,
+                          DiagnosticEngine& diags) {
+  return ContextBuilder(project, diags).Run(geometry);
+}
+
+std::vector<const model::InferSpec*> RuleBasesToLoad(const model::Project& project,
+                                                     const TaskContexts& contexts) {
+  std::vector<const model::InferSpec*> out;
+  std::set<std::string> seen;
+  for (const model::Task& task : project.tasks) {
+    auto it = contexts.tasks.find(task.name);
+    if (it == contexts.tasks.end()) continue;
+    const model::SkillCandidate* c = Selected(project, task, it->second);
+    if (c && c->infer && seen.insert(c->infer->rulebase).second) out.push_back(&*c->infer);
+  }
+  return out;
+}
+
+void InferParameters(const model::Project& project, const RuleBases& rule_bases,
+                     TaskContexts& contexts, DiagnosticEngine& diags) {
+  ContextBuilder(project, diags).ApplyAll(rule_bases, contexts);
+}
+
+}  // namespace tcc::infer
