@@ -1,11 +1,11 @@
-// A string as a JSON literal, for the pipeline's hand-written JSON outputs (tcc stn solve,
-// tcc anchor).
+// A string as a JSON literal, for the hand-written JSON outputs of tcc stn solve and
+// tcc anchor.
 #pragma once
 
 #include <string>
 #include <string_view>
 
-namespace tcc::pipeline {
+namespace tcc::emit {
 
 /// `"..."` with quotes, backslashes and control characters escaped.
 inline std::string JsonString(std::string_view s) {
@@ -27,4 +27,4 @@ inline std::string JsonString(std::string_view s) {
   return out + "\"";
 }
 
-}  // namespace tcc::pipeline
+}  // namespace tcc::emit

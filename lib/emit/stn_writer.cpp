@@ -1,29 +1,28 @@
 // `tcc stn solve`: schedules, negative cycles and dispatchable networks as JSON or text.
-#include "tcc/pipeline/stn.h"
+#include "tcc/emit/stn_writer.h"
 
 #include <algorithm>
+#include <cmath>
 
-#include "tcc/plan/dispatchable.h"
-#include "tcc/plan/stn_solver.h"
 #include "tcc/support/strings.h"
 
 #include "json_string.h"
 
-namespace tcc::pipeline {
+namespace tcc::emit {
 
 namespace {
 
-using plan::Ticks;
+// lib/plan's ticks in seconds: finite for every finite tick count, +-infinity for its infinities.
+using Seconds = double;
+constexpr Seconds kInfinity = model::kStnUnbounded;
 
 // Seconds, or null for an infinite value.
-std::string JsonTime(Ticks t) {
-  return plan::IsFinite(t) ? FormatDouble(plan::TicksToSeconds(t)) : "null";
-}
+std::string JsonTime(Seconds t) { return std::isfinite(t) ? FormatDouble(t) : "null"; }
 
-std::string TextTime(Ticks t) {
-  if (t == plan::kInfinity) return "inf";
-  if (t == -plan::kInfinity) return "-inf";
-  return FormatDouble(plan::TicksToSeconds(t));
+std::string TextTime(Seconds t) {
+  if (t == kInfinity) return "inf";
+  if (t == -kInfinity) return "-inf";
+  return FormatDouble(t);
 }
 
 // Event indices ordered by name: JSON objects are written with sorted keys.
@@ -36,7 +35,7 @@ std::vector<int> ByName(const model::Stn& stn) {
 }
 
 std::string TimesObject(const model::Stn& stn, const std::vector<int>& order,
-                        const std::vector<Ticks>& times) {
+                        const std::vector<Seconds>& times) {
   std::string s = "{";
   for (size_t k = 0; k < order.size(); ++k) {
     s += k ? ",\n    " : "\n    ";
@@ -45,17 +44,17 @@ std::string TimesObject(const model::Stn& stn, const std::vector<int>& order,
   return s + (order.empty() ? "}" : "\n  }");
 }
 
-std::string ScheduleJson(const model::Stn& stn, const plan::StnSchedule& schedule) {
+std::string ScheduleJson(const model::Stn& stn, const model::StnSolution& schedule) {
   std::vector<int> order = ByName(stn);
   return "{\n  \"consistent\": true,\n  \"earliest\": " +
          TimesObject(stn, order, schedule.earliest) +
          ",\n  \"latest\": " + TimesObject(stn, order, schedule.latest) + "\n}\n";
 }
 
-std::string CycleJson(const model::Stn& stn, const plan::NegativeCycle& cycle) {
+std::string CycleJson(const model::Stn& stn, const model::StnCycle& cycle) {
   std::string events, constraints;
   for (size_t i = 0; i < cycle.edges.size(); ++i) {
-    const plan::DistanceEdge& e = cycle.edges[i];
+    const model::StnDistanceEdge& e = cycle.edges[i];
     if (i) {
       events += ", ";
       constraints += ", ";
@@ -65,10 +64,10 @@ std::string CycleJson(const model::Stn& stn, const plan::NegativeCycle& cycle) {
   }
   return "{\n  \"consistent\": false,\n  \"negative_cycle\": [" + events +
          "],\n  \"cycle_constraints\": [" + constraints +
-         "],\n  \"cycle_weight\": " + FormatDouble(plan::TicksToSeconds(cycle.weight)) + "\n}\n";
+         "],\n  \"cycle_weight\": " + FormatDouble(cycle.weight) + "\n}\n";
 }
 
-std::string ScheduleText(const model::Stn& stn, const plan::StnSchedule& schedule) {
+std::string ScheduleText(const model::Stn& stn, const model::StnSolution& schedule) {
   size_t width = 5;
   for (const model::StnEvent& e : stn.events) width = std::max(width, e.name.size());
   auto pad = [](std::string s, size_t w) {
@@ -84,13 +83,12 @@ std::string ScheduleText(const model::Stn& stn, const plan::StnSchedule& schedul
   return s;
 }
 
-std::string CycleText(const model::Stn& stn, const plan::NegativeCycle& cycle) {
-  std::string s = "inconsistent: negative cycle of weight " +
-                  FormatDouble(plan::TicksToSeconds(cycle.weight)) + " s\n";
-  for (const plan::DistanceEdge& e : cycle.edges) {
+std::string CycleText(const model::Stn& stn, const model::StnCycle& cycle) {
+  std::string s = "inconsistent: negative cycle of weight " + FormatDouble(cycle.weight) + " s\n";
+  for (const model::StnDistanceEdge& e : cycle.edges) {
     s += "  " + stn.events[e.from].name + " -> " + stn.events[e.to].name + "  " +
-         FormatDouble(plan::TicksToSeconds(e.weight)) + "  (constraint " +
-         std::to_string(e.constraint) + ": " + plan::DescribeBound(stn, e) + ")\n";
+         FormatDouble(e.weight) + "  (constraint " + std::to_string(e.constraint) + ": " + e.bound +
+         ")\n";
   }
   return s;
 }
@@ -98,12 +96,12 @@ std::string CycleText(const model::Stn& stn, const plan::NegativeCycle& cycle) {
 // The dispatchable network's edges merged per unordered pair into STN constraints.
 struct PairBounds {
   int from, to;
-  Ticks min = -plan::kInfinity, max = plan::kInfinity;
+  Seconds min = -kInfinity, max = kInfinity;
 };
 
-std::vector<PairBounds> MergePairs(const plan::DispatchableNetwork& network) {
+std::vector<PairBounds> MergePairs(const model::DispatchableStn& network) {
   std::vector<PairBounds> pairs;
-  for (const plan::DistanceEdge& e : network.edges) {
+  for (const model::StnDistanceEdge& e : network.edges) {
     int a = std::min(e.from, e.to), b = std::max(e.from, e.to);
     pairs.push_back({a, b});
     if (e.from == a) {
@@ -127,7 +125,9 @@ std::vector<PairBounds> MergePairs(const plan::DispatchableNetwork& network) {
   return merged;
 }
 
-std::string DispatchableJson(const model::Stn& stn, const plan::DispatchableNetwork& network) {
+}  // namespace
+
+std::string DispatchableJson(const model::Stn& stn, const model::DispatchableStn& network) {
   std::string s = "{\n  \"events\": [";
   for (size_t i = 0; i < stn.events.size(); ++i) {
     if (i) s += ", ";
@@ -145,7 +145,7 @@ std::string DispatchableJson(const model::Stn& stn, const plan::DispatchableNetw
   return s + (pairs.empty() ? "]\n}\n" : "\n  ]\n}\n");
 }
 
-std::string DispatchableText(const model::Stn& stn, const plan::DispatchableNetwork& network) {
+std::string DispatchableText(const model::Stn& stn, const model::DispatchableStn& network) {
   std::vector<PairBounds> pairs = MergePairs(network);
   std::string s = "dispatchable: " + std::to_string(stn.events.size()) + " events, " +
                   std::to_string(network.edges.size()) + " edges (" + std::to_string(pairs.size()) +
@@ -157,37 +157,12 @@ std::string DispatchableText(const model::Stn& stn, const plan::DispatchableNetw
   return s;
 }
 
-}  // namespace
-
-StnSolveOutput RunStnSolve(const std::string& path, const StnSolveOptions& options,
-                           SourceManager& sources, DiagnosticEngine& diags) {
-  StnSolveOutput out;
-  std::optional<model::Stn> stn = LoadStnFile(path, sources, diags);
-  if (!stn) return out;
-  std::optional<plan::StnSolveResult> solved = plan::SolveStn(*stn, {}, diags);
-  if (!solved) return out;
-  out.loaded = true;
-  out.consistent = solved->schedule.consistent;
-  bool json = options.format == StnOutputFormat::kJson;
-  if (!out.consistent) {
-    out.text =
-        json ? CycleJson(*stn, solved->schedule.cycle) : CycleText(*stn, solved->schedule.cycle);
-  } else if (options.dispatchable && stn->events.size() > options.dispatchable_limit) {
-    out.loaded = false;  // nothing to print: the request itself cannot be served
-    diags.Report(DiagCode::kStnTooLarge, stn->events.front().loc,
-                 "the minimal dispatchable network takes O(n^3) time; this STN has " +
-                     std::to_string(stn->events.size()) + " events, more than the limit of " +
-                     std::to_string(options.dispatchable_limit) + " (--dispatchable-limit)");
-  } else if (options.dispatchable) {
-    std::optional<plan::DispatchableNetwork> network =
-        plan::MinimalDispatchableNetwork(solved->graph);
-    // SolveSchedule proved consistency, so Floyd–Warshall cannot fail here.
-    if (network)
-      out.text = json ? DispatchableJson(*stn, *network) : DispatchableText(*stn, *network);
-  } else {
-    out.text = json ? ScheduleJson(*stn, solved->schedule) : ScheduleText(*stn, solved->schedule);
-  }
-  return out;
+std::string StnSolutionJson(const model::Stn& stn, const model::StnSolution& solution) {
+  return solution.consistent ? ScheduleJson(stn, solution) : CycleJson(stn, solution.cycle);
 }
 
-}  // namespace tcc::pipeline
+std::string StnSolutionText(const model::Stn& stn, const model::StnSolution& solution) {
+  return solution.consistent ? ScheduleText(stn, solution) : CycleText(stn, solution.cycle);
+}
+
+}  // namespace tcc::emit

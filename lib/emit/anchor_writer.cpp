@@ -1,15 +1,14 @@
-// `tcc anchor`: load, anchor, apply and render (spec/anchor.md).
-#include "tcc/pipeline/anchor.h"
+// `tcc anchor`: the anchoring as JSON or text (spec/anchor.md).
+#include "tcc/emit/anchor_writer.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "tcc/load/world.h"
 #include "tcc/support/strings.h"
 
 #include "json_string.h"
 
-namespace tcc::pipeline {
+namespace tcc::emit {
 
 namespace {
 
@@ -40,15 +39,18 @@ std::string RegionName(const model::Location& loc) {
   return loc.kind == model::Location::Kind::kVolume ? "(volume)" : "(area)";
 }
 
-std::string RenderJson(const model::Project& project, const AnchoredProject& a) {
-  const plan::Anchoring& an = a.anchoring;
+}  // namespace
+
+std::string AnchoringJson(const model::Project& project, const model::WorldModel& world,
+                          const model::Anchoring& anchoring) {
+  const model::Anchoring& an = anchoring;
   std::string s = "{\n  \"complete\": " + std::string(an.complete ? "true" : "false");
   if (an.complete) s += ",\n  \"cost\": " + Num(an.cost);
-  s += ",\n  \"world\": " + JsonString(a.world.path);
+  s += ",\n  \"world\": " + JsonString(world.path);
   if (!an.complete) {
     std::vector<std::string> unserved, usable;
     for (int i : an.unserved) unserved.push_back(project.templates[i].name);
-    for (int j : an.usable) usable.push_back(a.world.parts[j].name);
+    for (int j : an.usable) usable.push_back(world.parts[j].name);
     s += ",\n  \"unserved\": " + JsonNames(unserved) + ",\n  \"usable\": " + JsonNames(usable) +
          ",\n  \"shortfall\": " + std::to_string(an.shortfall) + "\n}\n";
     return s;
@@ -56,8 +58,8 @@ std::string RenderJson(const model::Project& project, const AnchoredProject& a) 
   s += ",\n  \"assignment\": [";
   for (size_t i = 0; i < project.templates.size(); ++i) {
     const model::PartTemplate& t = project.templates[i];
-    const plan::TemplateAnchor& ta = an.templates[i];
-    const model::PerceivedPart& p = a.world.parts[ta.perceived];
+    const model::TemplateAnchor& ta = an.templates[i];
+    const model::PerceivedPart& p = world.parts[ta.perceived];
     s += std::string(i ? "," : "") + "\n    {\"template\": " + JsonString(t.name) +
          ", \"type\": " + JsonString(t.type) + ", \"part\": " + JsonString(t.part) +
          ", \"perceived\": " + JsonString(p.name) + ", \"perceived_type\": " + JsonString(p.type) +
@@ -69,7 +71,7 @@ std::string RenderJson(const model::Project& project, const AnchoredProject& a) 
   for (size_t i = 0; i < project.templates.size(); ++i) {
     const model::PartTemplate& t = project.templates[i];
     if (!t.goal || !t.goal->is_region() || !an.templates[i].goal) continue;
-    const plan::TemplateAnchor& ta = an.templates[i];
+    const model::TemplateAnchor& ta = an.templates[i];
     s += std::string(first ? "" : ",") + "\n    {\"template\": " + JsonString(t.name) +
          ", \"region\": " + JsonString(RegionName(*t.goal)) +
          ", \"position\": " + JsonVec(ta.goal->position) + ", \"footprint\": [" +
@@ -80,6 +82,8 @@ std::string RenderJson(const model::Project& project, const AnchoredProject& a) 
   return s;
 }
 
+namespace {
+
 std::string Pad(std::string s, size_t width) {
   if (s.size() < width) s.append(width - s.size(), ' ');
   return s;
@@ -89,17 +93,20 @@ std::string TextVec(const model::Vec3& v) {
   return "(" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + ")";
 }
 
-std::string RenderText(const model::Project& project, const AnchoredProject& a) {
-  const plan::Anchoring& an = a.anchoring;
-  std::string s = "world " + a.world.path + ": " + std::to_string(a.world.parts.size()) +
-                  " perceived part" + (a.world.parts.size() == 1 ? "" : "s") + ", " +
+}  // namespace
+
+std::string AnchoringText(const model::Project& project, const model::WorldModel& world,
+                          const model::Anchoring& anchoring) {
+  const model::Anchoring& an = anchoring;
+  std::string s = "world " + world.path + ": " + std::to_string(world.parts.size()) +
+                  " perceived part" + (world.parts.size() == 1 ? "" : "s") + ", " +
                   std::to_string(project.templates.size()) + " template" +
                   (project.templates.size() == 1 ? "" : "s") + "\n";
   if (!an.complete) {
     s += "incomplete: " + std::to_string(an.shortfall) + " template" +
          (an.shortfall == 1 ? "" : "s") + " cannot be served\n";
     for (int i : an.unserved) s += "  unserved " + project.templates[i].name + "\n";
-    for (int j : an.usable) s += "  usable   " + a.world.parts[j].name + "\n";
+    for (int j : an.usable) s += "  usable   " + world.parts[j].name + "\n";
     return s;
   }
   s += "complete, total distance " + Num(an.cost) + " m\n";
@@ -107,20 +114,20 @@ std::string RenderText(const model::Project& project, const AnchoredProject& a) 
   for (size_t i = 0; i < project.templates.size(); ++i) {
     wt = std::max(wt, project.templates[i].name.size());
     wy = std::max(wy, project.templates[i].type.size());
-    wp = std::max(wp, a.world.parts[an.templates[i].perceived].name.size());
+    wp = std::max(wp, world.parts[an.templates[i].perceived].name.size());
   }
   s += "  " + Pad("template", wt + 2) + Pad("type", wy + 2) + Pad("perceived", wp + 2) +
        "distance (m)  start\n";
   for (size_t i = 0; i < project.templates.size(); ++i) {
     const model::PartTemplate& t = project.templates[i];
-    const model::PerceivedPart& p = a.world.parts[an.templates[i].perceived];
+    const model::PerceivedPart& p = world.parts[an.templates[i].perceived];
     s += "  " + Pad(t.name, wt + 2) + Pad(t.type, wy + 2) + Pad(p.name, wp + 2) +
          Pad(Num(an.templates[i].distance), 14) + TextVec(p.pose.position) + "\n";
   }
   bool header = false;
   for (size_t i = 0; i < project.templates.size(); ++i) {
     const model::PartTemplate& t = project.templates[i];
-    const plan::TemplateAnchor& ta = an.templates[i];
+    const model::TemplateAnchor& ta = an.templates[i];
     if (!t.goal || !t.goal->is_region() || !ta.goal) continue;
     if (!header) s += "placements:\n";
     header = true;
@@ -131,76 +138,4 @@ std::string RenderText(const model::Project& project, const AnchoredProject& a) 
   return s;
 }
 
-}  // namespace
-
-std::optional<AnchoredProject> AnchorProject(const model::Project& project,
-                                             const std::string& world_path, SourceManager& sources,
-                                             DiagnosticEngine& diags) {
-  std::string path = world_path.empty() ? project.world : world_path;
-  if (path.empty()) {
-    SourceLoc loc;
-    loc.file = project.entry_file;
-    loc.line = 1;
-    loc.column = 1;
-    diags.Report(DiagCode::kNoWorldModel, loc,
-                 "no world file to anchor to: add 'world: <file>' to the workflow or pass --world");
-    return std::nullopt;
-  }
-  SourceLoc referrer = world_path.empty() ? project.world_loc : SourceLoc{};
-  std::optional<model::WorldModel> world = load::LoadWorldFile(path, referrer, sources, diags);
-  if (!world) return std::nullopt;
-  std::optional<plan::Anchoring> anchoring = plan::Anchor(project, *world, diags);
-  if (!anchoring) return std::nullopt;
-  return AnchoredProject{std::move(*world), std::move(*anchoring)};
-}
-
-model::Project ApplyAnchoring(const model::Project& project, const AnchoredProject& anchored) {
-  model::Project out = project;
-  for (size_t i = 0; i < project.templates.size(); ++i) {
-    const model::PartTemplate& t = project.templates[i];
-    const plan::TemplateAnchor& ta = anchored.anchoring.templates[i];
-    int index = out.FindPart(t.part);
-    if (index < 0) continue;
-    model::Part& part = out.parts[index];
-    if (ta.perceived >= 0) {
-      const model::PerceivedPart& p = anchored.world.parts[ta.perceived];
-      part.start = p.pose;
-      part.start_loc = p.pose_loc;
-    }
-    if (ta.goal) {
-      part.pose = *ta.goal;
-      part.pose_loc = t.goal->loc;
-    }
-  }
-  return out;
-}
-
-std::string RenderAnchoring(const model::Project& project, const AnchoredProject& anchored,
-                            AnchorFormat format) {
-  return format == AnchorFormat::kJson ? RenderJson(project, anchored)
-                                       : RenderText(project, anchored);
-}
-
-AnchorRunOutput RunAnchor(const std::string& path, const AnchorRunOptions& options,
-                          SourceManager& sources, DiagnosticEngine& diags) {
-  AnchorRunOutput out;
-  size_t errors = diags.error_count();
-  std::optional<model::Project> project = load::LoadProject(path, options.load, sources, diags);
-  if (!project || diags.error_count() > errors || diags.has_fatal()) return out;
-  if (project->templates.empty()) {
-    SourceLoc loc;
-    loc.file = project->entry_file;
-    loc.line = 1;
-    loc.column = 1;
-    diags.Report(DiagCode::kMissingField, loc, "the workflow has no 'templates:' to anchor");
-    return out;
-  }
-  std::optional<AnchoredProject> anchored = AnchorProject(*project, options.world, sources, diags);
-  if (!anchored) return out;
-  out.anchored = true;
-  out.complete = anchored->anchoring.complete && diags.error_count() == errors;
-  out.text = RenderAnchoring(*project, *anchored, options.format);
-  return out;
-}
-
-}  // namespace tcc::pipeline
+}  // namespace tcc::emit
