@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "tcc/model/project.h"
 #include "tcc/model/resolved.h"
@@ -31,5 +32,17 @@ model::ResolvedProgram ResolveProgram(const model::Project& project,
 
 /// The profile the program is checked against (options, then the cell, then "sim").
 std::string SelectedProfile(const model::Project& project, const ResolveOptions& options);
+
+/// The controller profile \p name (from the command line), or nullptr after reporting
+/// unknown-profile with the profiles there are.
+const model::ControllerProfile* FindProfile(const model::Project& project, const std::string& name,
+                                            DiagnosticEngine& diags);
+
+/// The skills to export (`tcc export teaching`): those \p names gives (`--skill`, any skill of
+/// the project), else every skill the entry file \p path itself defines. A name the project
+/// does not define is unknown-skill; no skill to export is teaching-export-unsupported.
+std::vector<const model::Skill*> SkillsToExport(const model::Project& project,
+                                                const std::vector<std::string>& names,
+                                                const std::string& path, DiagnosticEngine& diags);
 
 }  // namespace tcc::resolve
