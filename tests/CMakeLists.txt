@@ -30,17 +30,22 @@ tcc_unit_test(load
   unit/load/project_loader_test.cpp
   unit/load/shared_data_test.cpp
   unit/load/fuzzy_reader_test.cpp
-  unit/load/teaching_reader_test.cpp)
+  unit/load/teaching_reader_test.cpp
+  unit/load/world_test.cpp)
 target_link_libraries(tcc_load_tests PRIVATE tcc::support)
 tcc_unit_test(resolve unit/resolve/resolve_test.cpp)
 target_link_libraries(tcc_resolve_tests PRIVATE tcc::load)
 tcc_unit_test(plan
   unit/plan/anchor_test.cpp
+  unit/plan/anchoring_test.cpp
   unit/plan/allocation_test.cpp
+  unit/plan/assembly_plan_test.cpp
   unit/plan/assignment_test.cpp
   unit/plan/dispatch_test.cpp
   unit/plan/sequence_test.cpp
   unit/plan/stn_solver_test.cpp)
+# The anchoring and plan tests read their workflows (and world files) with lib/load.
+target_link_libraries(tcc_plan_tests PRIVATE tcc::load)
 target_link_libraries(tcc_support_tests PRIVATE nlohmann_json::nlohmann_json)
 tcc_unit_test(geometry
   unit/geometry/sweep_test.cpp)
@@ -49,14 +54,13 @@ tcc_unit_test(infer
   unit/infer/fuzzy_terms_test.cpp
   unit/infer/fuzzy_defuzzify_test.cpp
   unit/infer/fuzzy_engine_test.cpp
-  unit/infer/precedence_test.cpp)
+  unit/infer/precedence_test.cpp
+  unit/infer/task_context_test.cpp)
 target_link_libraries(tcc_infer_tests PRIVATE tcc::load)
 tcc_unit_test(emit
   unit/emit/fuzzy_writer_test.cpp
   unit/emit/teaching_writer_test.cpp)
 target_link_libraries(tcc_emit_tests PRIVATE tcc::load tcc::infer)
-tcc_unit_test(pipeline
-  unit/pipeline/anchor_test.cpp)
 
 # End-to-end tests drive the built tcc binary through Python scripts (Debian's python3).
 set(TCC_PY /usr/bin/python3)

@@ -2,7 +2,6 @@
 
 #include "tcc/pipeline/resolve.h"
 #include "tcc/resolve/resolve.h"
-#include "tcc/support/strings.h"
 
 namespace tcc::pipeline {
 
@@ -28,7 +27,8 @@ std::vector<CheckedProject> RunCheck(const std::vector<std::string>& paths,
         DiagnosticEngine quiet;
         AnalyzedProject a;
         a.analysis.project = std::move(cp.project);
-        AnalyzeLoadedAssembly(a.analysis, options.assembly_options, options.assembly ? diags : quiet);
+        AnalyzeLoadedAssembly(a.analysis, options.assembly_options,
+                              options.assembly ? diags : quiet);
         a.contexts = BuildTaskContexts(a.analysis, sources, diags);
         cp.project = std::move(a.analysis.project);
         // Resolving after an assembly error would only repeat it (a task without a direction).
@@ -47,44 +47,6 @@ std::vector<CheckedProject> RunCheck(const std::vector<std::string>& paths,
     out.push_back(std::move(cp));
   }
   return out;
-}
-
-std::string SummarizeProject(const model::Project& project) {
-  size_t features = 0, triangles = 0;
-  for (const model::Part& p : project.parts) features += p.features.size();
-  for (const model::Mesh& m : project.meshes) triangles += m.triangles.size();
-  std::string s = "project " + Quote(project.name) + " (" + project.entry_path +
-                  "): " + std::to_string(project.files.size()) + " files\n";
-  s += "  parts: " + std::to_string(project.parts.size()) + " with " + std::to_string(features) +
-       " feature frames and " + std::to_string(project.meshes.size()) + " meshes (" +
-       std::to_string(triangles) + " triangles)\n";
-  for (const model::Part& p : project.parts) {
-    s += "    " + p.name + (p.fixed ? " (fixed)" : "") + ": " + std::to_string(p.features.size()) +
-         " features";
-    if (p.mesh && p.mesh->mesh_index >= 0) {
-      const model::Mesh& m = project.meshes[p.mesh->mesh_index];
-      model::Vec3 size = (m.max - m.min) * 1000;
-      s += ", mesh " + FormatFixed(size.x(), 1) + " x " + FormatFixed(size.y(), 1) + " x " +
-           FormatFixed(size.z(), 1) + " mm";
-    }
-    s += "\n";
-  }
-  s += "  tasks: " + std::to_string(project.tasks.size()) + "\n";
-  for (const model::Task& t : project.tasks) {
-    s += "    " + t.name + ": " + std::string(model::TaskTypeName(t.type));
-    if (!t.moving.part.empty())
-      s += " " + t.moving.part + (t.moving.feature.empty() ? "" : "." + t.moving.feature);
-    if (t.target)
-      s += " -> " + t.target->part + (t.target->feature.empty() ? "" : "." + t.target->feature);
-    s += "\n";
-  }
-  if (!project.cell.controller.empty() || !project.cell.agents.empty()) {
-    s += "  cell: controller " +
-         (project.cell.controller.empty() ? std::string("(none)") : project.cell.controller) +
-         ", " + std::to_string(project.cell.tools.size()) + " tools, " +
-         std::to_string(project.cell.agents.size()) + " agents\n";
-  }
-  return s;
 }
 
 }  // namespace tcc::pipeline

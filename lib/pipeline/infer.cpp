@@ -23,8 +23,7 @@ InferResult RunInfer(const std::string& path, const InferOptions& options, Sourc
 std::string RenderInfer(const InferResult& r, OutputFormat format, bool explain) {
   if (!r.analysis.project) return "";
   std::map<std::string, model::TaskContext> contexts = r.contexts.ForResolve();
-  std::map<std::string, model::TaskSelection> selections;
-  for (const auto& [name, info] : r.contexts.tasks) selections[name] = info.selection;
+  std::map<std::string, model::TaskSelection> selections = r.contexts.Selections();
   emit::InferReport report;
   report.project = &*r.analysis.project;
   report.geometry = &r.analysis.inference.tasks;
@@ -32,7 +31,7 @@ std::string RenderInfer(const InferResult& r, OutputFormat format, bool explain)
   report.selections = &selections;
   report.program = r.resolved ? &r.program : nullptr;
   report.explain = explain;
-  return format == OutputFormat::kJson ? emit::InferJson(report) : emit::InferText(report);
+  return emit::InferOutput(report, format);
 }
 
 }  // namespace tcc::pipeline

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include "tcc/emit/assembly_graphs.h"
 #include "tcc/infer/assembly_graphs.h"
 
 namespace tcc::pipeline {
@@ -34,33 +33,12 @@ void AnalyzeLoadedAssembly(AssemblyAnalysis& a, const AssemblyOptions& options,
 
 std::string RenderGraph(const AssemblyAnalysis& a, GraphKind kind, OutputFormat format) {
   if (!a.project) return "";
-  const model::Project& p = *a.project;
-  if (kind == GraphKind::kLiaison) {
-    switch (format) {
-      case OutputFormat::kJson:
-        return emit::LiaisonJson(p, a.liaison);
-      case OutputFormat::kDot:
-      case OutputFormat::kSvg:
-        return emit::LiaisonDot(p, a.liaison);
-      case OutputFormat::kText:
-        return emit::LiaisonText(p, a.liaison);
-    }
-  }
-  switch (format) {
-    case OutputFormat::kJson:
-      return emit::PrecedenceJson(p, a.precedence, a.inference.tasks);
-    case OutputFormat::kDot:
-    case OutputFormat::kSvg:
-      return emit::PrecedenceDot(p, a.precedence);
-    case OutputFormat::kText:
-      break;
-  }
-  return emit::PrecedenceText(p, a.precedence, a.inference.tasks);
+  if (kind == GraphKind::kLiaison) return emit::LiaisonOutput(*a.project, a.liaison, format);
+  return emit::PrecedenceOutput(*a.project, a.precedence, a.inference.tasks, format);
 }
 
 std::string RenderSequenceCount(const AssemblyAnalysis& a, OutputFormat format) {
   if (!a.project) return "";
-  size_t n = a.precedence.tasks.size();
   std::optional<std::string> count = infer::CountSequences(a.precedence);
   std::string why;
   if (!count) {
@@ -68,14 +46,12 @@ std::string RenderSequenceCount(const AssemblyAnalysis& a, OutputFormat format) 
               ? "the precedence graph has a cycle"
               : "more than " + std::to_string(infer::kMaxCountedTasks) + " tasks";
   }
-  return format == OutputFormat::kJson ? emit::SequenceCountJson(n, count.value_or(""), why)
-                                       : emit::SequenceCountText(n, count.value_or(""), why);
+  return emit::SequenceCountOutput(a.precedence.tasks.size(), count.value_or(""), why, format);
 }
 
 std::string RenderTaskGeometry(const AssemblyAnalysis& a, OutputFormat format) {
   if (!a.project) return "";
-  return format == OutputFormat::kJson ? emit::TaskGeometryJson(*a.project, a.inference.tasks)
-                                       : emit::TaskGeometryText(*a.project, a.inference.tasks);
+  return emit::TaskGeometryOutput(*a.project, a.inference.tasks, format);
 }
 
 }  // namespace tcc::pipeline

@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "tcc/load/document.h"
+#include "tcc/load/input_file.h"
 #include "tcc/load/mesh.h"
 #include "tcc/runtime/bundle_reader.h"
 #include "tcc/support/file_system.h"
@@ -13,32 +13,22 @@ namespace tcc::pipeline {
 
 namespace {
 
-std::optional<model::Node> ReadDocument(const std::string& path, bool json, SourceManager& sources,
-                                        DiagnosticEngine& diags) {
-  RealFileSystem fs;
-  ReadResult r = fs.ReadFile(path);
-  if (r.status != ReadResult::kOk) {
-    diags.Report(r.status == ReadResult::kIsDirectory ? DiagCode::kInputIsDirectory : DiagCode::kInputUnreadable,
-                 SourceLoc{}, "cannot read " + Quote(path) + ": " + r.error);
-    return std::nullopt;
-  }
-  FileId file = sources.AddBuffer(path, std::move(r.contents));
-  return json ? load::ParseJson(sources, file, diags) : load::ParseYaml(sources, file, diags);
-}
-
 // Mesh references are relative and stay inside the bundle's folder (no absolute paths, no ..).
 bool MeshPathOk(const std::string& mesh, const SourceLoc& loc, DiagnosticEngine& diags) {
   std::filesystem::path p(mesh);
   bool escapes = p.is_absolute();
   int depth = 0;
   for (const auto& part : p.lexically_normal()) {
-    if (part == "..") --depth;
-    else if (part != ".") ++depth;
+    if (part == "..")
+      --depth;
+    else if (part != ".")
+      ++depth;
     if (depth < 0) escapes = true;
   }
   if (escapes) {
     diags.Report(DiagCode::kPathEscapesProject, loc,
-                 loc.path + ": mesh " + Quote(mesh) + " lies outside the bundle's folder; bundles are self-contained");
+                 loc.path + ": mesh " + Quote(mesh) +
+                     " lies outside the bundle's folder; bundles are self-contained");
     return false;
   }
   return true;
@@ -48,7 +38,7 @@ bool MeshPathOk(const std::string& mesh, const SourceLoc& loc, DiagnosticEngine&
 
 std::optional<LoadedBundle> LoadBundle(const std::string& path, const LoadBundleOptions& options,
                                        SourceManager& sources, DiagnosticEngine& diags) {
-  std::optional<model::Node> root = ReadDocument(path, true, sources, diags);
+  std::optional<model::Node> root = load::LoadDocumentFile(path, true, sources, diags);
   if (!root) return std::nullopt;
   runtime::BundleReadOptions ro;
   ro.teach = options.teach;
@@ -63,7 +53,8 @@ std::optional<LoadedBundle> LoadBundle(const std::string& path, const LoadBundle
     if (p.mesh.empty() || !MeshPathOk(p.mesh, p.mesh_loc, diags)) continue;
     std::string file = (std::filesystem::path(out.folder) / p.mesh).string();
     if (!fs.Exists(file)) {
-      diags.Report(DiagCode::kFileNotFound, p.mesh_loc, p.mesh_loc.path + ": mesh " + Quote(p.mesh) + " is not in the bundle's folder");
+      diags.Report(DiagCode::kFileNotFound, p.mesh_loc,
+                   p.mesh_loc.path + ": mesh " + Quote(p.mesh) + " is not in the bundle's folder");
       continue;
     }
     if (!options.load_meshes) continue;
@@ -76,7 +67,7 @@ std::optional<LoadedBundle> LoadBundle(const std::string& path, const LoadBundle
 
 std::optional<runtime::AnswersFile> LoadAnswers(const std::string& path, SourceManager& sources,
                                                 DiagnosticEngine& diags) {
-  std::optional<model::Node> root = ReadDocument(path, false, sources, diags);
+  std::optional<model::Node> root = load::LoadDocumentFile(path, false, sources, diags);
   if (!root) return std::nullopt;
   if (root->is_null()) return runtime::AnswersFile{};
   return runtime::ReadAnswers(*root, diags);
@@ -84,7 +75,7 @@ std::optional<runtime::AnswersFile> LoadAnswers(const std::string& path, SourceM
 
 std::optional<runtime::WorldFile> LoadWorld(const std::string& path, const runtime::Bundle& bundle,
                                             SourceManager& sources, DiagnosticEngine& diags) {
-  std::optional<model::Node> root = ReadDocument(path, false, sources, diags);
+  std::optional<model::Node> root = load::LoadDocumentFile(path, false, sources, diags);
   if (!root) return std::nullopt;
   return runtime::ReadWorld(*root, bundle, diags);
 }

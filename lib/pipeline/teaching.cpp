@@ -2,7 +2,6 @@
 // and export (tcc file -> load + checks -> emit::WriteTeachingTasks).
 #include "tcc/pipeline/teaching.h"
 
-#include <algorithm>
 #include <filesystem>
 
 #include "tcc/emit/skill_yaml.h"
@@ -15,20 +14,6 @@
 namespace tcc::pipeline {
 
 namespace {
-
-std::vector<std::string> ProfileNames(const std::vector<model::ControllerProfile>& profiles) {
-  std::vector<std::string> names;
-  for (const auto& p : profiles) names.push_back(p.name);
-  return names;
-}
-
-void UnknownProfile(const std::string& name, const std::vector<std::string>& names,
-                    DiagnosticEngine& diags) {
-  std::string guess = ClosestMatch(name, names);
-  diags.Report(DiagCode::kUnknownProfile, SourceLoc{},
-               "unknown controller profile " + Quote(name) + " (profiles: " + Join(names, ", ") +
-                   ")" + (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
-}
 
 std::vector<std::string> Header(const std::string& path,
                                 const std::vector<load::TeachingTask>& tasks) {
@@ -72,11 +57,8 @@ TeachingImportResult RunTeachingImport(const std::string& path,
   std::optional<model::Project> project =
       load::LoadProject("teaching-import.yaml", lo, sources, diags);
   if (!project) return result;
-  const model::ControllerProfile* profile = project->FindProfile(options.profile);
-  if (!profile) {
-    UnknownProfile(options.profile, ProfileNames(project->profiles), diags);
-    return result;
-  }
+  const model::ControllerProfile* profile = resolve::FindProfile(*project, options.profile, diags);
+  if (!profile) return result;
   std::optional<model::Node> root = load::ParseYaml(sources, file, diags);
   if (!root) return result;
   load::TeachingReadOptions read;
@@ -84,18 +66,8 @@ TeachingImportResult RunTeachingImport(const std::string& path,
   std::optional<load::TeachingImport> imported = load::ReadTeachingTasks(*root, read, diags);
   if (!imported || diags.error_count() != errors_before) return result;
 
-  // What `tcc check` would say about the output, but at the places in the task file. The
-  // file's own definitions shadow the library's, as they do when the output is loaded.
-  auto shadowed = [&](const auto& list, const std::string& name) {
-    return std::any_of(list.begin(), list.end(), [&](const auto& x) { return x.name == name; });
-  };
-  std::erase_if(project->skills,
-                [&](const model::Skill& s) { return shadowed(imported->skills, s.name); });
-  std::erase_if(project->masters,
-                [&](const model::ModelMaster& m) { return shadowed(imported->masters, m.name); });
-  project->skills.insert(project->skills.end(), imported->skills.begin(), imported->skills.end());
-  project->masters.insert(project->masters.end(), imported->masters.begin(),
-                          imported->masters.end());
+  // What `tcc check` would say about the output, but at the places in the task file.
+  load::AddTeachingImport(*project, *imported);
   project->cell.controller = options.profile;
   resolve::ResolveOptions ro;
   ro.profile = options.profile;
@@ -120,44 +92,14 @@ TeachingExportResult RunTeachingExport(const std::string& path,
   std::string profile_name = !options.profile.empty()            ? options.profile
                              : !project->cell.controller.empty() ? project->cell.controller
                                                                  : kTeachingProfile;
-  const model::ControllerProfile* profile = project->FindProfile(profile_name);
-  if (!profile) {
-    UnknownProfile(profile_name, ProfileNames(project->profiles), diags);
-    return result;
-  }
+  const model::ControllerProfile* profile = resolve::FindProfile(*project, profile_name, diags);
+  if (!profile) return result;
   resolve::ResolveOptions ro;
   ro.profile = profile_name;
   if (!resolve::CheckProgram(*project, ro, diags)) return result;
 
-  std::vector<const model::Skill*> skills;
-  for (const std::string& name : options.skills) {
-    if (const model::Skill* s = project->FindSkill(name)) {
-      skills.push_back(s);
-      continue;
-    }
-    std::vector<std::string> names;
-    for (const auto& s : project->skills) {
-      if (s.loc.file == project->entry_file) names.push_back(s.name);
-    }
-    std::string guess = ClosestMatch(name, names);
-    diags.Report(
-        DiagCode::kUnknownSkill, SourceLoc{},
-        "--skill " + Quote(name) + ": " + Quote(path) + " defines no such skill" +
-            (guess.empty() ? (names.empty() ? "" : " (it defines " + Join(names, ", ") + ")")
-                           : "; did you mean " + Quote(guess) + "?"));
-  }
-  if (options.skills.empty()) {
-    for (const auto& s : project->skills) {
-      if (s.loc.file == project->entry_file) skills.push_back(&s);
-    }
-    if (skills.empty()) {
-      diags.Report(DiagCode::kTeachingExportUnsupported,
-                   SourceLoc{project->entry_file, 1, 1, 1, "/"},
-                   Quote(path) +
-                       " defines no skills to export (skills its imports define are exported with "
-                       "--skill NAME)");
-    }
-  }
+  std::vector<const model::Skill*> skills =
+      resolve::SkillsToExport(*project, options.skills, path, diags);
   if (diags.has_errors()) return result;
   std::optional<std::string> yaml =
       emit::WriteTeachingTasks(skills, project->masters, *profile, diags);

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "tcc/emit/summary_writer.h"
 #include "tcc/pipeline/check.h"
 
 #include "commands.h"
@@ -14,8 +15,9 @@ void RegisterCheck(CLI::App& app, Commands& commands) {
       app.add_subcommand("check", "load and validate workflow files; print diagnostics");
   cmd->add_option("files", opts->files, "workflow files (workflow.yaml)")->required();
   cmd->add_flag("-v,--verbose", opts->verbose, "also print a summary of what was loaded");
-  cmd->add_flag("--no-assembly", opts->no_assembly,
-                "skip the assembly checks (overlaps, directions, precedence): load and validate only");
+  cmd->add_flag(
+      "--no-assembly", opts->no_assembly,
+      "skip the assembly checks (overlaps, directions, precedence): load and validate only");
   cmd->add_option("--project-root", opts->project_root,
                   "folder that referenced files must stay inside (default: each file's folder)");
   AddDiagOptions(cmd, &opts->diag);
@@ -34,7 +36,7 @@ int RunCheckCommand(const CheckCommandOptions& opts) {
   int code = EmitDiagnostics(opts.diag, diags, sources);
   if (opts.verbose && opts.diag.format == "text") {
     for (const auto& r : results) {
-      if (r.project) std::cout << pipeline::SummarizeProject(*r.project);
+      if (r.project) std::cout << emit::ProjectSummary(*r.project);
     }
   }
   return code;

@@ -151,12 +151,12 @@ void RegisterPlan(CLI::App& app, Commands& commands) {
       return usage("--format dot is for --graph");
     if (!cost->empty() && !planning)
       return usage("--cost needs --sequence, --stn, --schedule or --dispatch");
-    pipeline::ScheduleOptions so;
-    so.cost = *cost == "tool_changes" ? pipeline::SequenceCost::kToolChanges
-              : *cost == "travel"     ? pipeline::SequenceCost::kTravel
+    plan::PlanOptions so;
+    so.cost = *cost == "tool_changes" ? plan::SequenceObjective::kToolChanges
+              : *cost == "travel"     ? plan::SequenceObjective::kTravel
               : *cost == "makespan" || (!want_sequence && cost->empty())
-                  ? pipeline::SequenceCost::kMakespan
-                  : pipeline::SequenceCost::kNone;
+                  ? plan::SequenceObjective::kMakespan
+                  : plan::SequenceObjective::kNone;
     if (planning) {
       std::string events = *dispatch;
       commands.exit_code = RunAnalysisAndPlan(

@@ -1,5 +1,5 @@
-// `tcc anchor`: a workflow's part templates anchored to the parts of a world file, the grid
-// placements of area goals, and the anchored project (spec/anchor.md).
+// `tcc anchor`: a workflow's part templates anchored to the parts of a world file and the grid
+// placements of area goals (spec/anchor.md).
 #pragma once
 
 #include <optional>
@@ -8,7 +8,6 @@
 #include "tcc/load/project_loader.h"
 #include "tcc/model/anchor.h"
 #include "tcc/model/project.h"
-#include "tcc/plan/anchor.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
@@ -16,7 +15,7 @@ namespace tcc::pipeline {
 
 struct AnchoredProject {
   model::WorldModel world;
-  plan::Anchoring anchoring;
+  model::Anchoring anchoring;
 };
 
 /// Reads the world file (\p world_path, else the project's `world:`) and anchors the project's
@@ -25,11 +24,6 @@ struct AnchoredProject {
 std::optional<AnchoredProject> AnchorProject(const model::Project& project,
                                              const std::string& world_path, SourceManager& sources,
                                              DiagnosticEngine& diags);
-
-/// A copy of \p project in which each anchored template's part starts at the perceived pose
-/// (`start`, with the world file's location) and is assembled at its goal pose, when it has
-/// one (`pose`: a precise goal or the grid placement).
-model::Project ApplyAnchoring(const model::Project& project, const AnchoredProject& anchored);
 
 enum class AnchorFormat { kJson, kText };
 
@@ -49,9 +43,5 @@ struct AnchorRunOutput {
 /// placements (or, when incomplete, the unserved templates).
 AnchorRunOutput RunAnchor(const std::string& path, const AnchorRunOptions& options,
                           SourceManager& sources, DiagnosticEngine& diags);
-
-/// The rendering of RunAnchor, for tests.
-std::string RenderAnchoring(const model::Project& project, const AnchoredProject& anchored,
-                            AnchorFormat format);
 
 }  // namespace tcc::pipeline

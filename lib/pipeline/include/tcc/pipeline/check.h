@@ -30,7 +30,4 @@ std::vector<CheckedProject> RunCheck(const std::vector<std::string>& paths,
                                      const CheckOptions& options, SourceManager& sources,
                                      DiagnosticEngine& diags);
 
-/// A few lines saying what was loaded (for `make demo` and `tcc check -v`).
-std::string SummarizeProject(const model::Project& project);
-
 }  // namespace tcc::pipeline

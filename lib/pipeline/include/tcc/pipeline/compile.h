@@ -32,11 +32,7 @@ struct CompileResult {
 
 /// Runs the pipeline on \p path. Every output is written to a temporary file and renamed,
 /// so an error never leaves a half-written output; nothing is written when errors were found.
-CompileResult RunCompile(const std::string& path, const CompileOptions& options, SourceManager& sources,
-                         DiagnosticEngine& diags);
-
-/// "sha256:<hex>" over the project's files: their paths relative to the entry file's folder
-/// and their contents, so that the hash does not depend on the working directory.
-std::string SourceHash(const SourceManager& sources, const std::string& entry_path);
+CompileResult RunCompile(const std::string& path, const CompileOptions& options,
+                         SourceManager& sources, DiagnosticEngine& diags);
 
 }  // namespace tcc::pipeline

@@ -5,16 +5,10 @@
 #include <optional>
 #include <string>
 
-#include "tcc/model/fuzzy.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
 namespace tcc::pipeline {
-
-/// Reads a rule base by its extension (.fll, .fis, .yaml). `std:rulebases/x.fll` names a file of
-/// the standard library compiled into tcc. An unreadable file is a fatal diagnostic.
-std::optional<model::FuzzyEngine> LoadFuzzyEngine(const std::string& path, SourceManager& sources,
-                                                  DiagnosticEngine& diags);
 
 struct FuzzyEvalOptions {
   std::string engine;  // rule-base file

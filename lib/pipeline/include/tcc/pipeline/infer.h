@@ -19,7 +19,7 @@ struct InferOptions {
 
 struct InferResult {
   AssemblyAnalysis analysis;  // `project` empty when the workflow did not load cleanly
-  TaskContexts contexts;
+  infer::TaskContexts contexts;
   model::ResolvedProgram program;
   bool resolved = false;  // false when the program checks failed
 };

@@ -1,5 +1,6 @@
 // `tcc plan` and `tcc infer`: load a workflow, derive the task motions and geometric
-// parameters (lib/infer), sweep them (lib/geometry), and build the assembly graphs.
+// parameters (lib/infer), sweep them (lib/geometry), build the assembly graphs, and plan the
+// assembly (lib/plan); lib/emit writes the results.
 #pragma once
 
 #include <optional>
@@ -7,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "tcc/emit/formats.h"
 #include "tcc/geometry/assembly.h"
 #include "tcc/infer/task_geometry.h"
 #include "tcc/load/project_loader.h"
@@ -14,7 +16,7 @@
 #include "tcc/model/project.h"
 #include "tcc/model/schedule.h"
 #include "tcc/model/stn.h"
-#include "tcc/plan/allocation.h"
+#include "tcc/plan/assembly_plan.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
@@ -47,7 +49,7 @@ AssemblyAnalysis AnalyzeAssemblyFile(const std::string& path, const AssemblyOpti
                                      SourceManager& sources, DiagnosticEngine& diags);
 
 enum class GraphKind { kLiaison, kPrecedence };
-enum class OutputFormat { kText, kJson, kDot, kSvg };
+using emit::OutputFormat;  // lib/emit writes every format
 
 /// The graph in the chosen format (DOT, JSON node-link, or text).
 std::string RenderGraph(const AssemblyAnalysis& analysis, GraphKind kind, OutputFormat format);
@@ -59,35 +61,23 @@ std::string RenderSequenceCount(const AssemblyAnalysis& analysis, OutputFormat f
 /// `tcc infer`: tasks.<task>.geometry (text or JSON).
 std::string RenderTaskGeometry(const AssemblyAnalysis& analysis, OutputFormat format);
 
-// ---- sequences and schedules (spec/plan.md) ---------------------------------------------------
+// ---- sequences and schedules (spec/plan.md): plan::BuildPlan on the analysis -----------------
 
-enum class SequenceCost { kNone, kToolChanges, kTravel, kMakespan };
-
-struct ScheduleOptions {
-  /// What the order minimises. kNone: the default order (topological, ties by task
-  /// definition order); kMakespan: order and agents together.
-  SequenceCost cost = SequenceCost::kMakespan;
-  plan::AllocationOptions allocation;
-};
-
-/// The sequence of the assembly tasks for options.cost. When the main workflow runs every
-/// task, its order is the sequence (after checking it against the precedence graph:
-/// sequence-order-violation names each violated edge and why it exists). nullopt after errors.
+/// The sequence of the assembly tasks for options.cost (the plan without its schedule).
+/// nullopt after errors.
 std::optional<model::Sequence> PlanSequence(const AssemblyAnalysis& analysis,
-                                            const ScheduleOptions& options,
+                                            const plan::PlanOptions& options,
                                             DiagnosticEngine& diags);
 
-/// Agents, earliest and latest windows of every task: the sequence, the allocation (exact up
-/// to allocation.max_exact_tasks tasks) and the plan's STN solved. An inconsistent STN is
-/// reported (stn-inconsistent, every constraint of the negative cycle with its YAML location).
+/// Agents, earliest and latest windows of every task. nullopt after errors.
 std::optional<model::Schedule> PlanSchedule(const AssemblyAnalysis& analysis,
-                                            const ScheduleOptions& options,
+                                            const plan::PlanOptions& options,
                                             DiagnosticEngine& diags);
 
 /// The plan's STN (events origin, <task>.start, <task>.end) for the allocation PlanSchedule
 /// chooses; in the `tcc stn solve` input format with RenderStn.
-std::optional<model::Stn> PlanStn(const AssemblyAnalysis& analysis, const ScheduleOptions& options,
-                                  DiagnosticEngine& diags);
+std::optional<model::Stn> PlanStn(const AssemblyAnalysis& analysis,
+                                  const plan::PlanOptions& options, DiagnosticEngine& diags);
 
 /// Text or JSON.
 std::string RenderSequence(const AssemblyAnalysis& analysis, const model::Sequence& sequence,
@@ -101,7 +91,7 @@ std::string RenderStn(const model::Stn& stn);
 /// on the plan's STN and renders the windows after each (text or JSON). Malformed events
 /// (dispatch-bad-event) and events the plan cannot absorb (dispatch-refused) are reported;
 /// a refused event changes nothing. Empty when no plan could be made.
-std::string RunDispatch(const AssemblyAnalysis& analysis, const ScheduleOptions& options,
+std::string RunDispatch(const AssemblyAnalysis& analysis, const plan::PlanOptions& options,
                         const std::string& events_path, OutputFormat format, SourceManager& sources,
                         DiagnosticEngine& diags);
 

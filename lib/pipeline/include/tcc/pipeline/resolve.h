@@ -25,7 +25,7 @@ struct ResolveRunOptions {
 struct ResolveResult {
   std::optional<model::Project> project;
   model::ResolvedProgram program;
-  TaskContexts contexts;
+  infer::TaskContexts contexts;
   std::string profile;
   bool resolved = false;  // false when loading or checking failed first
 };
@@ -34,14 +34,14 @@ struct ResolveResult {
 /// precedence) and every task's context with the selected skill.
 struct AnalyzedProject {
   AssemblyAnalysis analysis;  // owns the project
-  TaskContexts contexts;
+  infer::TaskContexts contexts;
 };
 
 /// Analyses the cleanly loaded \p project (moved in) and builds the task contexts.
-AnalyzedProject AnalyzeProject(model::Project project, const AssemblyOptions& options, SourceManager& sources,
-                               DiagnosticEngine& diags);
+AnalyzedProject AnalyzeProject(model::Project project, const AssemblyOptions& options,
+                               SourceManager& sources, DiagnosticEngine& diags);
 
-ResolveResult RunResolve(const std::string& path, const ResolveRunOptions& options, SourceManager& sources,
-                         DiagnosticEngine& diags);
+ResolveResult RunResolve(const std::string& path, const ResolveRunOptions& options,
+                         SourceManager& sources, DiagnosticEngine& diags);
 
 }  // namespace tcc::pipeline

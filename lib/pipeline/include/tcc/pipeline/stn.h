@@ -1,25 +1,15 @@
-// `tcc stn`: the STN JSON format (spec/stn.md) read into model::Stn, solved by lib/plan, and
+// `tcc stn`: the STN JSON format (spec/stn.md) read by lib/load, solved by lib/plan, and
 // the schedules or the dispatchable network written back as JSON or text.
 #pragma once
 
 #include <optional>
 #include <string>
 
-#include "tcc/model/node.h"
 #include "tcc/model/stn.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
 namespace tcc::pipeline {
-
-/// Reads `{"events": [...], "constraints": [{"from", "to", "min", "max"}]}` from a parsed
-/// document. Reports every problem with its location; nullopt after any error.
-std::optional<model::Stn> ReadStn(const model::Node& root, DiagnosticEngine& diags);
-
-/// Reads, parses and converts the file \p path (as given on the command line). An unreadable
-/// file is a fatal diagnostic.
-std::optional<model::Stn> LoadStnFile(const std::string& path, SourceManager& sources,
-                                      DiagnosticEngine& diags);
 
 enum class StnOutputFormat { kJson, kText };
 
