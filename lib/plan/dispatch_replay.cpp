@@ -84,8 +84,10 @@ void ReportRefusal(const model::Stn& stn, const Event& e, const plan::StnExecuti
 }  // namespace
 
 std::optional<std::vector<model::DispatchStep>> ReplayDispatch(
-    const model::Project& p, const model::Plan& b, const std::vector<model::DispatchEvent>& events,
-    DiagnosticEngine& diags) {
+    const model::Project& project, const model::Plan& built,
+    const std::vector<model::DispatchEvent>& events, DiagnosticEngine& diags) {
+  const model::Project& p = project;
+  const model::Plan& b = built;
   std::optional<std::vector<plan::TickConstraint>> tc = plan::ConvertStn(b.dispatch_stn, diags);
   if (!tc) return std::nullopt;
   plan::StnExecution exec(static_cast<int>(b.dispatch_stn.events.size()), *tc);

@@ -31,8 +31,8 @@ model::Stn BuildPlanStn(const model::Project& project, PlanBuild& build, double 
 /// Builds build.stn, solves it (reporting a negative cycle) and fills build.schedule.
 bool SolveWindows(const model::Project& project, PlanBuild& build, DiagnosticEngine& diags);
 
-/// Duration bounds of task t when agent a (of \p plan's agents) does it.
-void AgentDuration(const model::Project& project, const model::Plan& plan, int t, int a, double* lo,
+/// Duration bounds of task t of \p p when agent a (of \p b's agents) does it.
+void AgentDuration(const model::Project& p, const model::Plan& b, int t, int a, double* lo,
                    double* hi);
 
 }  // namespace tcc::plan

@@ -38,13 +38,13 @@ std::optional<model::Plan> BuildPlan(const model::Project& project,
                                      const std::vector<model::TaskGeometry>& geometry,
                                      const PlanOptions& options, DiagnosticEngine& diags);
 
-/// Replays execution events (`done`, `takeover`) on \p plan's dispatch STN (a plan with a
-/// schedule) and gives the windows after each. Events that do not fit the plan
+/// Replays execution events (`done`, `takeover`) on the dispatch STN of \p built (a plan with
+/// a schedule) and gives the windows after each. Events that do not fit the plan
 /// (dispatch-bad-event: an unknown task or agent, an agent that cannot do the task, a bad
 /// time) are skipped, and events the plan cannot absorb (dispatch-refused) change nothing.
 /// nullopt when the plan's STN cannot be executed.
 std::optional<std::vector<model::DispatchStep>> ReplayDispatch(
-    const model::Project& project, const model::Plan& plan,
+    const model::Project& project, const model::Plan& built,
     const std::vector<model::DispatchEvent>& events, DiagnosticEngine& diags);
 
 }  // namespace tcc::plan
