@@ -7,9 +7,9 @@
 #include "tcc/emit/skill_yaml.h"
 #include "tcc/emit/teaching_writer.h"
 #include "tcc/load/document.h"
+#include "tcc/load/input_file.h"
 #include "tcc/resolve/resolve.h"
 #include "tcc/support/file_system.h"
-#include "tcc/support/strings.h"
 
 namespace tcc::pipeline {
 
@@ -37,15 +37,8 @@ TeachingImportResult RunTeachingImport(const std::string& path,
                                        const TeachingImportOptions& options, SourceManager& sources,
                                        DiagnosticEngine& diags) {
   TeachingImportResult result;
-  RealFileSystem fs;
-  ReadResult r = fs.ReadFile(path);
-  if (r.status != ReadResult::kOk) {
-    diags.Report(r.status == ReadResult::kIsDirectory ? DiagCode::kInputIsDirectory
-                                                      : DiagCode::kInputUnreadable,
-                 SourceLoc{}, "cannot read " + Quote(path) + ": " + r.error);
-    return result;
-  }
-  FileId file = sources.AddBuffer(path, std::move(r.contents));
+  FileId file = load::ReadInputFile(path, sources, diags);
+  if (file == kNoFile) return result;
   size_t errors_before = diags.error_count();
   // The standard library as `tcc check` loads it (atomic skills, profiles, ...), so that the
   // imported tasks are checked as the written file will be.

@@ -1,18 +1,30 @@
-// A document named on the command line, read and parsed.
+// Files named on the command line (documents) or by a bundle (meshes).
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "tcc/model/node.h"
+#include "tcc/model/part.h"
 #include "tcc/support/diagnostic_engine.h"
 #include "tcc/support/source_manager.h"
 
 namespace tcc::load {
 
+/// Reads \p path (as given on the command line) into \p sources; kNoFile after the fatal
+/// diagnostic of an unreadable file.
+FileId ReadInputFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diags);
+
 /// Reads \p path (as given on the command line) into \p sources and parses it as JSON
 /// (\p json) or YAML. An unreadable file is a fatal diagnostic.
 std::optional<model::Node> LoadDocumentFile(const std::string& path, bool json,
                                             SourceManager& sources, DiagnosticEngine& diags);
+
+/// The mesh \p mesh a bundle in \p folder names at \p loc (spec/bundle.md): a relative path
+/// that stays inside the folder (path-escapes-project otherwise; bundles are self-contained)
+/// to a file that is there (file-not-found), read in metres when \p read. nullopt after an
+/// error, and when not read.
+std::optional<model::Mesh> LoadBundleMesh(const std::string& folder, const std::string& mesh,
+                                          const SourceLoc& loc, bool read, DiagnosticEngine& diags);
 
 }  // namespace tcc::load
