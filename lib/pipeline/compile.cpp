@@ -1,8 +1,6 @@
 // `tcc compile`: load, check, anchor, analyse, plan and resolve, then write the outputs.
 #include "tcc/pipeline/compile.h"
 
-#include <filesystem>
-
 #include "tcc/emit/bundle_writer.h"
 #include "tcc/emit/compile_outputs.h"
 #include "tcc/emit/gltf_writer.h"
@@ -14,56 +12,15 @@
 #include "tcc/pipeline/resolve.h"
 #include "tcc/plan/anchor.h"
 #include "tcc/resolve/resolve.h"
-#include "tcc/support/file_system.h"
-#include "tcc/support/strings.h"
+#include "tcc/support/output_folder.h"
 
 namespace tcc::pipeline {
-
-namespace fs = std::filesystem;
 
 namespace {
 
 bool Wants(const CompileOptions& o, const char* what) {
   return o.emit.empty() || o.emit.count(what);
 }
-
-// Writes every output atomically; stops at the first failure (reported, fatal).
-class Writer {
- public:
-  Writer(const std::string& dir, DiagnosticEngine& diags) : dir_(dir), diags_(diags) {}
-
-  bool Prepare() {
-    std::error_code ec;
-    fs::create_directories(dir_, ec);
-    if (ec || !fs::is_directory(dir_)) {
-      diags_.Report(
-          DiagCode::kOutputUnwritable, SourceLoc{},
-          "cannot create the output folder " + Quote(dir_) + (ec ? ": " + ec.message() : ""));
-      return false;
-    }
-    return true;
-  }
-
-  bool Write(const std::string& rel, const std::string& contents) {
-    fs::path p = fs::path(dir_) / rel;
-    std::error_code ec;
-    fs::create_directories(p.parent_path(), ec);
-    std::string err = WriteFileAtomically(p.string(), contents);
-    if (!err.empty()) {
-      diags_.Report(DiagCode::kOutputUnwritable, SourceLoc{}, err);
-      return false;
-    }
-    written_.push_back(rel);
-    return true;
-  }
-
-  std::vector<std::string> take() { return std::move(written_); }
-
- private:
-  std::string dir_;
-  DiagnosticEngine& diags_;
-  std::vector<std::string> written_;
-};
 
 }  // namespace
 
@@ -108,7 +65,7 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
   emit::BundleOutput bundle = emit::WriteBundle(in, diags);
   if (diags.has_errors()) return result;
 
-  Writer w(options.output_dir, diags);
+  OutputFolder w(options.output_dir, diags);
   if (!w.Prepare()) return result;
   if (Wants(options, "bundle")) {
     for (const emit::BundleFile& f : bundle.files) {

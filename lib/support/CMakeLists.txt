@@ -4,6 +4,7 @@ tcc_add_library(support
     diagnostic_engine.cpp
     embedded_file.cpp
     file_system.cpp
+    output_folder.cpp
     render_machine.cpp
     render_text.cpp
     sha256.cpp
