@@ -1,8 +1,7 @@
-# lib/geometry: collision geometry of the assembled state (FCL is linked here and nowhere else;
-# its headers are included only by broad_phase.cpp).
-find_package(fcl REQUIRED)
+# lib/geometry: collision geometry of the assembled state. The trees, triangle tests and the
+# broad phase are lib/collision's (the only library that links FCL).
 find_package(Threads REQUIRED)
 tcc_add_library(geometry
-  SOURCES assembly.cpp broad_phase.cpp primitives.cpp scene.cpp solid_mesh.cpp sweep.cpp triangle_bvh.cpp
+  SOURCES assembly.cpp scene.cpp solid_mesh.cpp sweep.cpp
   PUBLIC_DEPS tcc::model
-  PRIVATE_DEPS fcl Threads::Threads)
+  PRIVATE_DEPS tcc::collision Threads::Threads)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "tcc/collision/penetration.h"
 #include "tcc/support/strings.h"
 
 #include "parallel.h"
@@ -271,8 +272,11 @@ model::GeometryFacts AnalyzeAssembly(const model::Project& project,
 
 double MeshDistance(const model::Mesh& a, const model::Pose& a_pose, const model::Mesh& b,
                     const model::Pose& b_pose, double max_distance) {
-  std::unique_ptr<SolidMesh> ma = MakeSolidMesh(a, a_pose), mb = MakeSolidMesh(b, b_pose);
-  return SurfaceDistance(ma->bvh, mb->bvh, max_distance);
+  // The meshes' own trees, from the shared cache: nothing is built for meshes seen before.
+  std::shared_ptr<const collision::CollisionMesh> ma = collision::MeshCache::Shared().Get(a);
+  std::shared_ptr<const collision::CollisionMesh> mb = collision::MeshCache::Shared().Get(b);
+  collision::PlacedScratch scratch;
+  return collision::PlacedDistance(*ma, a_pose, *mb, b_pose, max_distance, scratch);
 }
 
 }  // namespace tcc::geometry

@@ -11,7 +11,7 @@
 
 #include "tcc/geometry/assembly.h"
 
-#include "broad_phase.h"
+#include "collision_names.h"
 #include "solid_mesh.h"
 
 namespace tcc::geometry {

@@ -10,7 +10,7 @@
 #include "tcc/model/geometry.h"
 #include "tcc/model/part.h"
 
-#include "triangle_bvh.h"
+#include "collision_names.h"
 
 namespace tcc::geometry {
 

@@ -1,11 +1,11 @@
 // The algorithms are the textbook ones (Ericson, "Real-Time Collision Detection", 5.1 and 5.3;
 // Moeller and Trumbore 1997 for rays), written for doubles with inclusive edge tolerances.
-#include "primitives.h"
+#include "tcc/collision/primitives.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 namespace {
 
@@ -240,4 +240,4 @@ double TriangleSweepHit(const Tri& a, const Tri& b, const Vec3& dir, double t_mi
   return best;
 }
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

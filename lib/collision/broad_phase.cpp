@@ -1,14 +1,14 @@
 // FCL's dynamic AABB tree over one box per part: building is O(N log N), a query visits
 // O(log N + k) nodes, so the sweeps of N parts cost O(N log N) when each part has a bounded
 // number of neighbours.
-#include "broad_phase.h"
+#include "tcc/collision/broad_phase.h"
 
 #include <algorithm>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 namespace {
 
@@ -78,4 +78,4 @@ std::vector<int> BroadPhase::Query(const Box& box) const {
   return hits;
 }
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

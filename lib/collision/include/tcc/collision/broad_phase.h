@@ -5,9 +5,9 @@
 #include <utility>
 #include <vector>
 
-#include "triangle_bvh.h"
+#include "tcc/collision/triangle_bvh.h"
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 class BroadPhase {
  public:
@@ -27,4 +27,4 @@ class BroadPhase {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

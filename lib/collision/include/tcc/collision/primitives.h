@@ -5,7 +5,7 @@
 
 #include "tcc/model/pose.h"
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 using model::Vec3;
 
@@ -42,4 +42,4 @@ double RayTriangle(const Vec3& origin, const Vec3& dir, const Tri& t);
 /// coplanar with the motion) are not contacts.
 double TriangleSweepHit(const Tri& a, const Tri& b, const Vec3& dir, double t_min, double t_max);
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

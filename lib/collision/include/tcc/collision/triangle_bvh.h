@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "primitives.h"
+#include "tcc/collision/primitives.h"
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 using Triangles = std::vector<std::array<uint32_t, 3>>;
 
@@ -157,4 +157,4 @@ void ForEachNearPair(const TriangleBvh& a, const TriangleBvh& b, double margin, 
   }
 }
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

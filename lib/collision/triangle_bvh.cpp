@@ -1,10 +1,10 @@
-#include "triangle_bvh.h"
+#include "tcc/collision/triangle_bvh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-namespace tcc::geometry {
+namespace tcc::collision {
 
 const Box TriangleBvh::kEmptyBox{};
 
@@ -344,4 +344,4 @@ double PointDistance(const TriangleBvh& mesh, const Vec3& p) {
   return std::sqrt(best);
 }
 
-}  // namespace tcc::geometry
+}  // namespace tcc::collision

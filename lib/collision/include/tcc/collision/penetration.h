@@ -1,0 +1,81 @@
+// Queries between two placed meshes (each a CollisionMesh at a pose in the cell frame): the
+// distance between their surfaces, and the penetration contact a contact simulation turns
+// into forces; plus a per-pair memo that makes the same queries cheap step after step.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "tcc/collision/collision_mesh.h"
+#include "tcc/model/pose.h"
+
+namespace tcc::collision {
+
+using model::Pose;
+
+/// Reusable memory for the placed queries (one per thread).
+struct PlacedScratch {
+  std::vector<Vec3> vertices;
+  TriangleBvh bvh;
+};
+
+/// The smallest distance between the surfaces of \p a at \p a_pose and \p b at \p b_pose if it
+/// is at most \p max_distance, else +inf; 0 when they touch or cross. The smaller mesh is
+/// placed in the larger one's frame and its tree refitted there (O(its size)), so the cached
+/// trees are used as they are.
+double PlacedDistance(const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
+                      const Pose& b_pose, double max_distance, PlacedScratch& scratch);
+
+/// The deepest of the triangle contacts of two placed surfaces that cross.
+struct Penetration {
+  Vec3 point = Vec3::Zero();   // cell frame
+  Vec3 normal = Vec3::Zero();  // unit, from a into b
+  double depth = 0;            // may be 0 for surfaces that only touch
+};
+
+/// The penetration of \p a and \p b: of the first \p max_contacts crossing triangle pairs
+/// found, the deepest (ties: the first found); nullopt when no triangles cross. The exact
+/// triangle tests on the cached penetration trees of the two meshes.
+std::optional<Penetration> MeshPenetration(const CollisionMesh& a, const Pose& a_pose,
+                                           const CollisionMesh& b, const Pose& b_pose,
+                                           size_t max_contacts = 8);
+
+/// MeshPenetration for pairs that are asked again and again while their poses change a
+/// little (a simulation's moving part against its neighbours): the result is always the one
+/// MeshPenetration gives, but a pair proven apart by a gap (PlacedDistance) skips the exact
+/// test while the two have moved less than the gap since, and a pair apart by more than the
+/// gap's cap skips it too until they have moved that far.
+class PenetrationMemo {
+ public:
+  struct Stats {
+    size_t queries = 0;       // Query calls
+    size_t penetrations = 0;  // exact MeshPenetration tests run
+    size_t distances = 0;     // PlacedDistance runs
+  };
+
+  /// MeshPenetration(a, a_pose, b, b_pose, max_contacts); \p pair names the pair (the caller's
+  /// choice; the same pair must always be the same two meshes in the same order).
+  std::optional<Penetration> Query(uint64_t pair, const CollisionMesh& a, const Pose& a_pose,
+                                   const CollisionMesh& b, const Pose& b_pose,
+                                   size_t max_contacts = 8);
+  const Stats& stats() const { return stats_; }
+
+ private:
+  struct PairState {
+    bool apart = false;  // the gap below holds
+    double gap = 0;      // the surfaces were at least this far apart at the poses below
+    Pose a, b;
+    bool crossed = false;  // the last exact test found a penetration
+  };
+  std::unordered_map<uint64_t, PairState> pairs_;
+  PlacedScratch scratch_;
+  Stats stats_;
+};
+
+/// How far any point of \p mesh moves at most when the mesh goes from pose \p from to \p to.
+double MaxDisplacement(const CollisionMesh& mesh, const Pose& from, const Pose& to);
+
+}  // namespace tcc::collision
