@@ -1,7 +1,6 @@
 # lib/runtime: the runner behind tcc-run (spec/runtime.md): bundle validation, the action-block
-# executor, the contact simulation (FCL is linked here PRIVATE; its headers stay in contact.cpp),
-# the UR robot backend, traces and plots.
-find_package(fcl REQUIRED)
+# executor, the contact simulation (its mesh queries are lib/collision's), the UR robot backend,
+# traces and plots.
 tcc_add_library(runtime
   SOURCES
     bundle_check.cpp
@@ -26,4 +25,4 @@ tcc_add_library(runtime
     trace.cpp
     ur_backend.cpp
   PUBLIC_DEPS tcc::model tcc::support
-  PRIVATE_DEPS fcl nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS tcc::collision nlohmann_json::nlohmann_json)

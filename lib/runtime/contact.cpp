@@ -1,12 +1,12 @@
 // Contact forces: an AABB broad phase with neighbour lists, the analytic peg/hole model for
-// mating cylinder pairs, and FCL mesh penetration for everything else.
+// mating cylinder pairs, and lib/collision's mesh penetration for everything else.
 #include "contact.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include <fcl/fcl.h>
+#include "tcc/collision/penetration.h"
 
 namespace tcc::runtime {
 
@@ -52,13 +52,6 @@ Aabb LocalAabb(const ContactBody& b) {
     }
   }
   return box;
-}
-
-fcl::Transform3d ToFcl(const Pose& p) {
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = p.rotation.toRotationMatrix();
-  t.translation() = p.position;
-  return t;
 }
 
 }  // namespace
@@ -162,8 +155,10 @@ struct ContactModel::Impl {
   ContactParams params;
   std::vector<Pose> poses;
   std::vector<Aabb> local, world;
-  std::vector<std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> models;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  // Per body; null without a mesh. Bodies with the same mesh share one (the cache's).
+  std::vector<std::shared_ptr<const collision::CollisionMesh>> meshes;
+  // Remembers which pairs are apart, so that most steps skip the exact penetration test.
+  collision::PenetrationMemo memo;
   std::map<long, double> prev_depth, next_depth;
   // Neighbour list of the moving body: bodies near its AABB when the list was built.
   int list_body = -1;
@@ -233,25 +228,18 @@ struct ContactModel::Impl {
   }
 
   void Mesh(int moving, int j, const Vec3& ref, double dt, ContactResult* out) {
-    if (!objects[moving] || !objects[j]) return;
-    objects[moving]->setTransform(ToFcl(poses[moving]));
-    objects[moving]->computeAABB();
-    fcl::CollisionRequestd request(8, true);
-    fcl::CollisionResultd result;
+    if (!meshes[moving] || !meshes[j]) return;
     ++narrow_calls;
-    fcl::collide(objects[moving].get(), objects[j].get(), request, result);
-    if (!result.isCollision()) return;
-    const fcl::Contactd* deepest = nullptr;
-    for (size_t i = 0; i < result.numContacts(); ++i) {
-      const fcl::Contactd& c = result.getContact(i);
-      if (!deepest || c.penetration_depth > deepest->penetration_depth) deepest = &c;
-    }
-    double depth = std::max(deepest->penetration_depth, 1e-7);
-    // FCL's normal points from the first object (the moving one) to the second.
-    Vec3 force = -Force(static_cast<long>(j) << 20 | 0xff, depth, dt) * Vec3(deepest->normal);
+    uint64_t pair = static_cast<uint64_t>(moving) << 32 | static_cast<uint32_t>(j);
+    std::optional<collision::Penetration> p =
+        memo.Query(pair, *meshes[moving], poses[moving], *meshes[j], poses[j]);
+    if (!p) return;
+    double depth = std::max(p->depth, 1e-7);
+    // The normal points from the first mesh (the moving one) into the second.
+    Vec3 force = -Force(static_cast<long>(j) << 20 | 0xff, depth, dt) * p->normal;
     out->force += force;
-    out->torque += (Vec3(deepest->pos) - ref).cross(force);
-    Vec3 n = Vec3(deepest->normal).normalized();
+    out->torque += (p->point - ref).cross(force);
+    Vec3 n = p->normal.normalized();
     out->stiffness += params.stiffness * n * n.transpose();
     out->max_depth = std::max(out->max_depth, depth);
     out->touching = true;
@@ -267,24 +255,13 @@ ContactModel::ContactModel(std::vector<ContactBody> bodies, const ContactParams&
   m.poses.assign(n, Pose{});
   m.local.resize(n);
   m.world.resize(n);
-  m.models.resize(n);
-  m.objects.resize(n);
+  m.meshes.resize(n);
   for (size_t i = 0; i < n; ++i) {
     m.local[i] = LocalAabb(m.bodies[i]);
     m.world[i] = m.local[i];
     const model::Mesh* mesh = m.bodies[i].mesh;
     if (!mesh || mesh->triangles.empty()) continue;
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    std::vector<fcl::Vector3d> vertices(mesh->vertices.begin(), mesh->vertices.end());
-    std::vector<fcl::Triangle> triangles;
-    triangles.reserve(mesh->triangles.size());
-    for (const auto& t : mesh->triangles) triangles.emplace_back(t[0], t[1], t[2]);
-    bvh->beginModel();
-    bvh->addSubModel(vertices, triangles);
-    bvh->endModel();
-    m.models[i] = bvh;
-    m.objects[i] = std::make_unique<fcl::CollisionObjectd>(bvh);
-    m.objects[i]->computeAABB();
+    m.meshes[i] = collision::MeshCache::Shared().Get(*mesh);
   }
 }
 
@@ -294,10 +271,6 @@ void ContactModel::SetPose(int body, const Pose& pose) {
   Impl& m = *impl_;
   m.poses[body] = pose;
   m.world[body] = Transformed(m.local[body], pose);
-  if (m.objects[body]) {
-    m.objects[body]->setTransform(ToFcl(pose));
-    m.objects[body]->computeAABB();
-  }
   if (body != m.list_body) m.list_body = -1;  // a static body moved: rebuild lists
 }
 
@@ -305,6 +278,7 @@ const Pose& ContactModel::pose(int body) const { return impl_->poses[body]; }
 const std::string& ContactModel::name(int body) const { return impl_->bodies[body].name; }
 int ContactModel::size() const { return static_cast<int>(impl_->bodies.size()); }
 size_t ContactModel::narrow_phase_calls() const { return impl_->narrow_calls; }
+size_t ContactModel::penetration_tests() const { return impl_->memo.stats().penetrations; }
 
 void ContactModel::ResetHistory() {
   impl_->prev_depth.clear();

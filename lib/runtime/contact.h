@@ -1,7 +1,7 @@
-// Contact forces for the simulator: spring-damper forces from FCL mesh penetration (with an
-// AABB broad phase, only the moving part against its neighbours), and an analytic model of a
-// mating peg/hole cylinder pair (chamfer, walls, bottom, friction) where the meshes are too
-// coarse for a 0.05 mm clearance. FCL's headers stay in contact.cpp.
+// Contact forces for the simulator: spring-damper forces from mesh penetration (lib/collision;
+// with an AABB broad phase, only the moving part against its neighbours), and an analytic model
+// of a mating peg/hole cylinder pair (chamfer, walls, bottom, friction) where the meshes are
+// too coarse for a 0.05 mm clearance.
 #pragma once
 
 #include <memory>
@@ -101,8 +101,10 @@ class ContactModel {
   ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt);
   /// Forget damping history (a new activity, a grasp or a release).
   void ResetHistory();
-  /// FCL narrow-phase calls so far (for the benchmark's cost report).
+  /// Mesh pairs tested so far (for the benchmark's cost report), and how many of them needed
+  /// the exact penetration test (the others were proven apart by a known gap).
   size_t narrow_phase_calls() const;
+  size_t penetration_tests() const;
 
  private:
   struct Impl;

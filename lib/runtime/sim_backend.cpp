@@ -103,7 +103,9 @@ std::optional<Pose> SimBackend::PartPose(std::string_view part) const {
   return part_pose_[i];
 }
 
-SimStats SimBackend::stats() const { return SimStats{cycles_, contact_.narrow_phase_calls()}; }
+SimStats SimBackend::stats() const {
+  return SimStats{cycles_, contact_.narrow_phase_calls(), contact_.penetration_tests()};
+}
 
 void SimBackend::SetTcp(const Pose& p) {
   s_.tcp = p;

@@ -186,7 +186,8 @@ int RunCommand(const RunOptions& o) {
   if (o.verbose && o.sim) {
     runtime::SimStats stats = runtime::GetSimStats(*backend);
     std::cout << "simulator: " << stats.cycles << " control cycles, " << stats.narrow_phase_calls
-              << " mesh narrow-phase calls\n";
+              << " mesh narrow-phase calls (" << stats.penetration_tests
+              << " exact penetration tests)\n";
   }
   int code = result.success ? kExitOk : kExitFailed;
   if (trace && trace->failed()) {

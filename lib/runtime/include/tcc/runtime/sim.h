@@ -46,7 +46,8 @@ struct SimOptions {
 /// What the simulator did, for the benchmark and --verbose.
 struct SimStats {
   size_t cycles = 0;
-  size_t narrow_phase_calls = 0;
+  size_t narrow_phase_calls = 0;  // mesh pairs tested
+  size_t penetration_tests = 0;   // of those, the ones not proven apart by a known gap
 };
 
 class SimBackend;
