@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tcc/collision/collision_mesh.h"
@@ -44,16 +45,18 @@ std::optional<Penetration> MeshPenetration(const CollisionMesh& a, const Pose& a
                                            size_t max_contacts = 8);
 
 /// MeshPenetration for pairs that are asked again and again while their poses change a
-/// little (a simulation's moving part against its neighbours): the result is always the one
-/// MeshPenetration gives, but a pair proven apart by a gap (PlacedDistance) skips the exact
-/// test while the two have moved less than the gap since, and a pair apart by more than the
-/// gap's cap skips it too until they have moved that far.
+/// little (a simulation's moving part against its neighbours). The result is always the one
+/// MeshPenetration gives; but the exact test runs only when the surfaces may touch. Per pair,
+/// a near list holds the triangle pairs within a reach (the others are proven apart until the
+/// meshes have moved that far), and the smallest distance among them (re-measured only once
+/// the meshes have moved that far): most queries cost a few multiplications.
 class PenetrationMemo {
  public:
   struct Stats {
     size_t queries = 0;       // Query calls
     size_t penetrations = 0;  // exact MeshPenetration tests run
-    size_t distances = 0;     // PlacedDistance runs
+    size_t rebuilds = 0;      // near lists built (a tree traversal)
+    size_t remeasures = 0;    // near lists re-measured (their triangle pairs)
   };
 
   /// MeshPenetration(a, a_pose, b, b_pose, max_contacts); \p pair names the pair (the caller's
@@ -65,11 +68,19 @@ class PenetrationMemo {
 
  private:
   struct PairState {
-    bool apart = false;  // the gap below holds
-    double gap = 0;      // the surfaces were at least this far apart at the poses below
+    bool built = false;
+    double reach = 0;  // triangle pairs not in `near` were farther apart at poses a, b
     Pose a, b;
+    std::vector<std::pair<uint32_t, uint32_t>> near;  // (smaller mesh, larger mesh) triangles
+    double near_gap = 0;  // the near pairs were at least this far apart at a_near, b_near
+    Pose a_near, b_near;
     bool crossed = false;  // the last exact test found a penetration
   };
+  void Rebuild(PairState& state, const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
+               const Pose& b_pose);
+  void Remeasure(PairState& state, const CollisionMesh& a, const Pose& a_pose,
+                 const CollisionMesh& b, const Pose& b_pose);
+
   std::unordered_map<uint64_t, PairState> pairs_;
   PlacedScratch scratch_;
   Stats stats_;
