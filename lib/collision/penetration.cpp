@@ -16,16 +16,6 @@ namespace tcc::collision {
 
 namespace {
 
-// How much closer than a proven gap two surfaces must stay before the exact test is skipped.
-// FCL's triangle test is a separating-axis test without tolerances, so rounding is all this
-// has to cover (vertex coordinates of 1 m carry errors of 1e-16 m); 0.1 um is far above it and
-// far below any contact the simulation resolves.
-constexpr double kGapMargin = 1e-10;
-// The near list of a pair holds its triangle pairs within this distance; it is rebuilt when the
-// two have moved this far. Larger lists cost more to re-measure, smaller ones are rebuilt more
-// often.
-constexpr double kReach = 1e-3;
-
 fcl::Transform3d ToFcl(const Pose& p) {
   fcl::Transform3d t = fcl::Transform3d::Identity();
   t.linear() = p.rotation.toRotationMatrix();
@@ -99,139 +89,171 @@ double MaxDisplacement(const CollisionMesh& mesh, const Pose& from, const Pose& 
 
 namespace {
 
-// The relative pose that takes the smaller mesh of a pair into the larger one's frame.
-struct PairFrame {
-  bool a_small;
-  const CollisionMesh* small;
-  const CollisionMesh* large;
-  Eigen::Matrix3d r;
-  Vec3 t;
+// Certificates: a unit axis (in the larger mesh's frame) along which a part of the smaller
+// mesh lies beyond a part of the larger one, and by how much more than required (the slack).
+// After the smaller mesh moves relative to the larger by a centre shift dc and a rotation by
+// angle theta, each of its points has moved along the axis by at least axis.dc - 2 sin(theta/2)
+// radius, so the slack shrinks by at most that.
+using Certificate = PenetrationMemo::Certificate;
 
-  PairFrame(const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b, const Pose& b_pose)
-      : a_small(a.vertices().size() <= b.vertices().size()),
-        small(a_small ? &a : &b),
-        large(a_small ? &b : &a) {
-    const Pose to_large = (a_small ? b_pose : a_pose).Inverse() * (a_small ? a_pose : b_pose);
-    r = to_large.rotation.toRotationMatrix();
-    t = to_large.position;
-  }
-  Tri SmallTriangle(uint32_t index) const {
-    const auto& tri = small->triangles()[index];
-    const std::vector<Vec3>& v = small->vertices();
-    return Tri{{r * v[tri[0]] + t, r * v[tri[1]] + t, r * v[tri[2]] + t}};
-  }
-  Tri LargeTriangle(uint32_t index) const {
-    const auto& tri = large->triangles()[index];
-    const std::vector<Vec3>& v = large->vertices();
-    return Tri{{v[tri[0]], v[tri[1]], v[tri[2]]}};
-  }
-};
+// Node pairs whose boxes are this far apart along an axis are certified by the boxes (and
+// must stay half as far apart): far enough that FCL's triangle test cannot see them touch
+// whatever its rounding. Closer pairs are certified triangle pair by triangle pair, along the
+// axes FCL's test uses itself.
+constexpr double kBoxGap = 2e-4;
 
-// Every triangle pair (index in a, index in b) whose boxes come within \p reach, and the
-// smallest distance among them (+inf if none). The pairs left out are farther apart than
-// \p reach.
-double NearPairs(const TriangleBvh& a, const TriangleBvh& b, double reach,
-                 std::vector<std::pair<uint32_t, uint32_t>>& out) {
-  out.clear();
-  double best = kInfinity;
-  if (a.empty() || b.empty()) return best;
-  const auto& na = a.nodes();
-  const auto& nb = b.nodes();
-  std::vector<std::pair<uint32_t, uint32_t>> stack{{0, 0}};
-  while (!stack.empty()) {
-    auto [ia, ib] = stack.back();
-    stack.pop_back();
-    const auto &x = na[ia], &y = nb[ib];
-    if (!x.box.Inflated(reach).Overlaps(y.box)) continue;
-    if (x.count && y.count) {
-      for (uint32_t i = 0; i < x.count; ++i) {
-        Tri ta = a.triangle(x.first + i);
-        Box ba = TriangleBox(ta).Inflated(reach);
-        for (uint32_t j = 0; j < y.count; ++j) {
-          Tri tb = b.triangle(y.first + j);
-          if (!ba.Overlaps(TriangleBox(tb))) continue;
-          out.push_back({a.index(x.first + i), b.index(y.first + j)});
-          best = std::min(best, TriangleDistanceBounded(ta, tb, best));
-        }
-      }
-    } else if (y.count || (!x.count && (x.box.hi - x.box.lo).squaredNorm() >=
-                                           (y.box.hi - y.box.lo).squaredNorm())) {
-      stack.push_back({x.first, ib});
-      stack.push_back({ia + 1, ib});
-    } else {
-      stack.push_back({ia, y.first});
-      stack.push_back({ia, ib + 1});
+// The best of the six box axes: +e_k when the smaller mesh's box lies above the other's.
+Certificate BoxCertificate(const Box& s, const Box& l) {
+  Certificate best{Vec3::Zero(), -kInfinity};
+  for (int k = 0; k < 3; ++k) {
+    double above = s.lo[k] - l.hi[k], below = l.lo[k] - s.hi[k];
+    if (above > best.slack) best = {Vec3::Unit(k), above};
+    if (below > best.slack) best = {-Vec3::Unit(k), below};
+  }
+  best.slack -= kBoxGap / 2;
+  return best;
+}
+
+// The separating-axis test FCL runs on two triangles (Intersect::intersect_Triangle: both
+// normals, the 9 edge-edge cross products, the 6 edge-normal cross products), with a margin:
+// the axis along which the smaller mesh's triangle \p s lies beyond \p l by the most more
+// than the rounding of the two computations (of the axis from the edges, and of the
+// projections) could explain. Slack <= 0: the test may see them touch.
+Certificate SatCertificate(const Tri& s, const Tri& l) {
+  constexpr double kEps = 2.3e-16;  // a little more than one rounding of a double
+  const Vec3 e[3] = {s.v[1] - s.v[0], s.v[2] - s.v[1], s.v[0] - s.v[2]};
+  const Vec3 f[3] = {l.v[1] - l.v[0], l.v[2] - l.v[1], l.v[0] - l.v[2]};
+  const Vec3 n = e[0].cross(e[1]), m = f[0].cross(f[1]);
+  double scale = 0, extent = 0;
+  for (int i = 0; i < 3; ++i) {
+    scale = std::max({scale, s.v[i].cwiseAbs().maxCoeff(), l.v[i].cwiseAbs().maxCoeff()});
+    extent = std::max({extent, (s.v[i] - s.v[0]).norm(), (l.v[i] - s.v[0]).norm()});
+  }
+  Certificate best{Vec3::Zero(), -kInfinity};
+  auto test = [&](const Vec3& axis, double u_len, double v_len) {
+    double len = axis.norm();
+    if (!(len > 0)) return;
+    // The axis is a cross product of vectors of lengths u_len and v_len whose ends carry
+    // errors of about kEps * scale: its direction is off by up to that much over len, which
+    // moves projections of points `extent` away by that times extent.
+    double error = 64 * kEps * scale * (1 + (u_len + v_len) * extent / len);
+    Vec3 u = axis / len;
+    double s_lo = kInfinity, s_hi = -kInfinity, l_lo = kInfinity, l_hi = -kInfinity;
+    for (int i = 0; i < 3; ++i) {
+      double ps = u.dot(s.v[i]), pl = u.dot(l.v[i]);
+      s_lo = std::min(s_lo, ps), s_hi = std::max(s_hi, ps);
+      l_lo = std::min(l_lo, pl), l_hi = std::max(l_hi, pl);
     }
+    if (s_lo - l_hi - error > best.slack) best = {u, s_lo - l_hi - error};
+    if (l_lo - s_hi - error > best.slack) best = {-u, l_lo - s_hi - error};
+  };
+  test(n, e[0].norm(), e[1].norm());
+  test(m, f[0].norm(), f[1].norm());
+  for (int i = 0; i < 3; ++i) {
+    double ei = e[i].norm(), fi = f[i].norm();
+    for (int j = 0; j < 3; ++j) test(e[i].cross(f[j]), ei, f[j].norm());
+    test(e[i].cross(n), ei, n.norm());
+    test(f[i].cross(m), fi, m.norm());
   }
-  // Sorted, so that a re-measure walks the triangles in memory order.
-  std::sort(out.begin(), out.end());
   return best;
 }
 
 }  // namespace
 
-void PenetrationMemo::Rebuild(PairState& state, const CollisionMesh& a, const Pose& a_pose,
-                              const CollisionMesh& b, const Pose& b_pose) {
+// Certifies every triangle pair of the smaller mesh (placed in the larger one's frame in
+// scratch_) and the larger one: node pairs far apart by their boxes, the others by FCL's
+// axes. False (and no certificates) as soon as a triangle pair may touch.
+bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l,
+                              std::vector<Certificate>& out) {
   ++stats_.rebuilds;
-  PairFrame frame(a, a_pose, b, b_pose);
-  const std::vector<Vec3>& from = frame.small->vertices();
-  scratch_.vertices.resize(from.size());
-  for (size_t i = 0; i < from.size(); ++i) scratch_.vertices[i] = frame.r * from[i] + frame.t;
-  frame.small->bvh().RefitInto(&scratch_.vertices, scratch_.bvh);
-  state.reach = kReach;
-  state.near_gap = NearPairs(scratch_.bvh, frame.large->bvh(), state.reach, state.near);
-  state.built = true;
-  state.a = state.a_near = a_pose;
-  state.b = state.b_near = b_pose;
-}
-
-void PenetrationMemo::Remeasure(PairState& state, const CollisionMesh& a, const Pose& a_pose,
-                                const CollisionMesh& b, const Pose& b_pose) {
-  ++stats_.remeasures;
-  PairFrame frame(a, a_pose, b, b_pose);
-  double best = kInfinity;
-  uint32_t last = UINT32_MAX;
-  Tri small;
-  for (auto [i, j] : state.near) {
-    if (i != last) small = frame.SmallTriangle(i), last = i;
-    best = std::min(best, TriangleDistanceBounded(small, frame.LargeTriangle(j), best));
-    // Touching or crossing: the exact test decides, the remaining pairs do not matter.
-    if (best <= kGapMargin) break;
+  // One certificate per distinct axis (the smallest slack): meshes of planar faces give few.
+  axes_.clear();
+  auto add = [&](const Certificate& c) {
+    auto [it, fresh] = axes_.try_emplace(AxisKey{c.axis.x(), c.axis.y(), c.axis.z()}, c.slack);
+    if (!fresh) it->second = std::min(it->second, c.slack);
+  };
+  const auto& ns = s.nodes();
+  const auto& nl = l.nodes();
+  std::vector<std::pair<uint32_t, uint32_t>>& stack = stack_;
+  stack.assign(1, {0, 0});
+  while (!stack.empty()) {
+    auto [is, il] = stack.back();
+    stack.pop_back();
+    const auto &x = ns[is], &y = nl[il];
+    Certificate box = BoxCertificate(x.box, y.box);
+    if (box.slack > kBoxGap / 2) {
+      add(box);
+      continue;
+    }
+    if (x.count && y.count) {
+      for (uint32_t i = 0; i < x.count; ++i) {
+        Tri ts = s.triangle(x.first + i);
+        Box bs = TriangleBox(ts);
+        for (uint32_t j = 0; j < y.count; ++j) {
+          Tri tl = l.triangle(y.first + j);
+          Certificate c = BoxCertificate(bs, TriangleBox(tl));
+          if (c.slack <= kBoxGap / 2) c = SatCertificate(ts, tl);
+          if (c.slack <= 0) return false;
+          add(c);
+        }
+      }
+    } else if (y.count || (!x.count && (x.box.hi - x.box.lo).squaredNorm() >=
+                                           (y.box.hi - y.box.lo).squaredNorm())) {
+      stack.push_back({x.first, il});
+      stack.push_back({is + 1, il});
+    } else {
+      stack.push_back({is, y.first});
+      stack.push_back({is, il + 1});
+    }
   }
-  state.near_gap = best;
-  state.a_near = a_pose;
-  state.b_near = b_pose;
+  out.clear();
+  for (const auto& [axis, slack] : axes_) out.push_back({Vec3(axis.x, axis.y, axis.z), slack});
+  return true;
 }
 
 std::optional<Penetration> PenetrationMemo::Query(uint64_t pair, const CollisionMesh& a,
                                                   const Pose& a_pose, const CollisionMesh& b,
                                                   const Pose& b_pose, size_t max_contacts) {
   ++stats_.queries;
-  // Degenerate triangles have no normal, and the separating-axis test may then report
+  // Degenerate triangles have no normal, and FCL's separating-axis test may then report
   // surfaces that do not meet as crossing: only the exact test gives its answer.
   if (a.has_degenerate_triangles() || b.has_degenerate_triangles()) {
     ++stats_.penetrations;
     return MeshPenetration(a, a_pose, b, b_pose, max_contacts);
   }
   PairState& state = pairs_[pair];
+  // The smaller mesh in the frame of the larger one (both may move).
+  const bool a_small = a.vertices().size() <= b.vertices().size();
+  const CollisionMesh& small = a_small ? a : b;
+  const CollisionMesh& large = a_small ? b : a;
+  const Pose relative = (a_small ? b_pose : a_pose).Inverse() * (a_small ? a_pose : b_pose);
   // Surfaces that crossed at the last query usually still do: straight to the exact test.
   if (!state.crossed) {
-    // The pairs left out of the near list were more than `reach` apart at the build; the near
-    // pairs were at least `near_gap` apart at the last measure. Both bounds shrink by at most
-    // how far the meshes have moved since.
-    double moved = kInfinity;
-    if (state.built)
-      moved = MaxDisplacement(a, state.a, a_pose) + MaxDisplacement(b, state.b, b_pose);
-    if (moved >= state.reach - kGapMargin) {
-      Rebuild(state, a, a_pose, b, b_pose);
-    } else {
-      double moved_near =
-          MaxDisplacement(a, state.a_near, a_pose) + MaxDisplacement(b, state.b_near, b_pose);
-      if (moved_near < state.near_gap - kGapMargin) return std::nullopt;
-      Remeasure(state, a, a_pose, b, b_pose);
+    if (state.certified) {
+      const Vec3 c = small.centre();
+      const Vec3 shift = relative.Apply(c) - state.relative.Apply(c);
+      const Eigen::Quaterniond turn =
+          relative.rotation.normalized() * state.relative.rotation.normalized().conjugate();
+      const double spin = 2 * std::min(1.0, turn.vec().norm()) * small.radius();
+      bool holds = true;
+      for (const Certificate& cert : state.certificates) {
+        if (cert.slack + cert.axis.dot(shift) - spin <= 0) {
+          holds = false;
+          break;
+        }
+      }
+      if (holds) return std::nullopt;
     }
-    if (state.near_gap > kGapMargin) return std::nullopt;
+    const Eigen::Matrix3d r = relative.rotation.toRotationMatrix();
+    const std::vector<Vec3>& from = small.vertices();
+    scratch_.vertices.resize(from.size());
+    for (size_t i = 0; i < from.size(); ++i) scratch_.vertices[i] = r * from[i] + relative.position;
+    small.bvh().RefitInto(&scratch_.vertices, scratch_.bvh);
+    state.certified = Certify(scratch_.bvh, large.bvh(), state.certificates);
+    state.relative = relative;
+    if (state.certified) return std::nullopt;
   }
+  state.certified = false;
   ++stats_.penetrations;
   std::optional<Penetration> p = MeshPenetration(a, a_pose, b, b_pose, max_contacts);
   state.crossed = p.has_value();

@@ -46,17 +46,16 @@ std::optional<Penetration> MeshPenetration(const CollisionMesh& a, const Pose& a
 
 /// MeshPenetration for pairs that are asked again and again while their poses change a
 /// little (a simulation's moving part against its neighbours). The result is always the one
-/// MeshPenetration gives; but the exact test runs only when the surfaces may touch. Per pair,
-/// a near list holds the triangle pairs within a reach (the others are proven apart until the
-/// meshes have moved that far), and the smallest distance among them (re-measured only once
-/// the meshes have moved that far): most queries cost a few multiplications.
+/// MeshPenetration gives, but the exact test runs only when the surfaces may touch: per pair,
+/// the memo keeps certificates that every triangle pair is apart (an axis along which one part
+/// lies beyond the other, by a slack), and while the relative motion since has not used up any
+/// slack the answer is "no penetration" at the cost of one dot product per distinct axis.
 class PenetrationMemo {
  public:
   struct Stats {
     size_t queries = 0;       // Query calls
     size_t penetrations = 0;  // exact MeshPenetration tests run
-    size_t rebuilds = 0;      // near lists built (a tree traversal)
-    size_t remeasures = 0;    // near lists re-measured (their triangle pairs)
+    size_t rebuilds = 0;      // certificates built (a tree traversal)
   };
 
   /// MeshPenetration(a, a_pose, b, b_pose, max_contacts); \p pair names the pair (the caller's
@@ -66,23 +65,35 @@ class PenetrationMemo {
                                    size_t max_contacts = 8);
   const Stats& stats() const { return stats_; }
 
+  /// An axis along which parts of the two meshes are apart.
+  struct Certificate {
+    Vec3 axis;     // unit, in the larger mesh's frame
+    double slack;  // by how much more than required the smaller mesh's part lies beyond
+  };
+
  private:
   struct PairState {
-    bool built = false;
-    double reach = 0;  // triangle pairs not in `near` were farther apart at poses a, b
-    Pose a, b;
-    std::vector<std::pair<uint32_t, uint32_t>> near;  // (smaller mesh, larger mesh) triangles
-    double near_gap = 0;  // the near pairs were at least this far apart at a_near, b_near
-    Pose a_near, b_near;
+    bool certified = false;  // the certificates hold at `relative`
+    Pose relative;           // the smaller mesh in the larger one's frame
+    std::vector<Certificate> certificates;
     bool crossed = false;  // the last exact test found a penetration
   };
-  void Rebuild(PairState& state, const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
-               const Pose& b_pose);
-  void Remeasure(PairState& state, const CollisionMesh& a, const Pose& a_pose,
-                 const CollisionMesh& b, const Pose& b_pose);
+  struct AxisKey {
+    double x, y, z;
+    bool operator==(const AxisKey& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct AxisHash {
+    size_t operator()(const AxisKey& k) const {
+      return std::hash<double>()(k.x) ^ (std::hash<double>()(k.y) * 31) ^
+             (std::hash<double>()(k.z) * 961);
+    }
+  };
+  bool Certify(const TriangleBvh& s, const TriangleBvh& l, std::vector<Certificate>& out);
 
   std::unordered_map<uint64_t, PairState> pairs_;
   PlacedScratch scratch_;
+  std::unordered_map<AxisKey, double, AxisHash> axes_;
+  std::vector<std::pair<uint32_t, uint32_t>> stack_;
   Stats stats_;
 };
 
