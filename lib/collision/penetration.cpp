@@ -114,29 +114,39 @@ Certificate BoxCertificate(const Box& s, const Box& l) {
   return best;
 }
 
+// Rotations this small (rad) leave a pair's triangle certificates in force: FCL's axes are
+// cross products of the triangles' edges, which turn with the mesh, and a turn this small
+// moves them no more than rounding does.
+constexpr double kSteadyTurn = 1e-14;
+
 // The separating-axis test FCL runs on two triangles (Intersect::intersect_Triangle: both
 // normals, the 9 edge-edge cross products, the 6 edge-normal cross products), with a margin:
-// the axis along which the smaller mesh's triangle \p s lies beyond \p l by the most more
-// than the rounding of the two computations (of the axis from the edges, and of the
-// projections) could explain. Slack <= 0: the test may see them touch.
-Certificate SatCertificate(const Tri& s, const Tri& l) {
+// the axis along which the smaller mesh's triangle \p s lies beyond \p l by the most more than
+// the rounding of the two computations could explain. \p scale bounds the coordinates either
+// computation sees. Slack <= 0: FCL's test may see them touch.
+Certificate SatCertificate(const Tri& s, const Tri& l, double scale) {
   constexpr double kEps = 2.3e-16;  // a little more than one rounding of a double
   const Vec3 e[3] = {s.v[1] - s.v[0], s.v[2] - s.v[1], s.v[0] - s.v[2]};
   const Vec3 f[3] = {l.v[1] - l.v[0], l.v[2] - l.v[1], l.v[0] - l.v[2]};
   const Vec3 n = e[0].cross(e[1]), m = f[0].cross(f[1]);
-  double scale = 0, extent = 0;
+  const double le[3] = {e[0].norm(), e[1].norm(), e[2].norm()};
+  const double lf[3] = {f[0].norm(), f[1].norm(), f[2].norm()};
+  double extent = 0;  // FCL projects the vertices relative to the first one
   for (int i = 0; i < 3; ++i) {
-    scale = std::max({scale, s.v[i].cwiseAbs().maxCoeff(), l.v[i].cwiseAbs().maxCoeff()});
     extent = std::max({extent, (s.v[i] - s.v[0]).norm(), (l.v[i] - s.v[0]).norm()});
   }
+  // What one vertex may be off by in either computation: the transforms' rounding, and the
+  // edges of a mesh that turned by up to kSteadyTurn.
+  const double vertex_error = 64 * kEps * scale + kSteadyTurn * extent;
   Certificate best{Vec3::Zero(), -kInfinity};
-  auto test = [&](const Vec3& axis, double u_len, double v_len) {
+  // \p sensitivity: how much the axis changes per unit of vertex error (for u x v with edge
+  // errors du, dv: |du| |v| + |u| |dv|). The axis direction is then off by up to
+  // vertex_error * sensitivity / |axis|, which moves a projection `extent` away by that much
+  // times extent.
+  auto test = [&](const Vec3& axis, double sensitivity) {
     double len = axis.norm();
     if (!(len > 0)) return;
-    // The axis is a cross product of vectors of lengths u_len and v_len whose ends carry
-    // errors of about kEps * scale: its direction is off by up to that much over len, which
-    // moves projections of points `extent` away by that times extent.
-    double error = 64 * kEps * scale * (1 + (u_len + v_len) * extent / len);
+    double error = vertex_error * (2 + sensitivity * extent / len);
     Vec3 u = axis / len;
     double s_lo = kInfinity, s_hi = -kInfinity, l_lo = kInfinity, l_hi = -kInfinity;
     for (int i = 0; i < 3; ++i) {
@@ -147,13 +157,15 @@ Certificate SatCertificate(const Tri& s, const Tri& l) {
     if (s_lo - l_hi - error > best.slack) best = {u, s_lo - l_hi - error};
     if (l_lo - s_hi - error > best.slack) best = {-u, l_lo - s_hi - error};
   };
-  test(n, e[0].norm(), e[1].norm());
-  test(m, f[0].norm(), f[1].norm());
+  // Edges are differences of two vertices (twice the vertex error); a normal n = e0 x e1
+  // changes by 2 (|e0| + |e1|) per unit of vertex error.
+  const double dn = 2 * (le[0] + le[1]), dm = 2 * (lf[0] + lf[1]);
+  test(n, dn);
+  test(m, dm);
   for (int i = 0; i < 3; ++i) {
-    double ei = e[i].norm(), fi = f[i].norm();
-    for (int j = 0; j < 3; ++j) test(e[i].cross(f[j]), ei, f[j].norm());
-    test(e[i].cross(n), ei, n.norm());
-    test(f[i].cross(m), fi, m.norm());
+    for (int j = 0; j < 3; ++j) test(e[i].cross(f[j]), 2 * (le[i] + lf[j]));
+    test(e[i].cross(n), 2 * n.norm() + le[i] * dn);
+    test(f[i].cross(m), 2 * m.norm() + lf[i] * dm);
   }
   return best;
 }
@@ -163,9 +175,10 @@ Certificate SatCertificate(const Tri& s, const Tri& l) {
 // Certifies every triangle pair of the smaller mesh (placed in the larger one's frame in
 // scratch_) and the larger one: node pairs far apart by their boxes, the others by FCL's
 // axes. False (and no certificates) as soon as a triangle pair may touch.
-bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l,
-                              std::vector<Certificate>& out) {
+bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l, double scale,
+                              PairState& state) {
   ++stats_.rebuilds;
+  state.steady_turn = false;
   // One certificate per distinct axis (the smallest slack): meshes of planar faces give few.
   axes_.clear();
   auto add = [&](const Certificate& c) {
@@ -192,7 +205,10 @@ bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l,
         for (uint32_t j = 0; j < y.count; ++j) {
           Tri tl = l.triangle(y.first + j);
           Certificate c = BoxCertificate(bs, TriangleBox(tl));
-          if (c.slack <= kBoxGap / 2) c = SatCertificate(ts, tl);
+          if (c.slack <= kBoxGap / 2) {
+            c = SatCertificate(ts, tl, scale);
+            state.steady_turn = true;
+          }
           if (c.slack <= 0) return false;
           add(c);
         }
@@ -206,8 +222,25 @@ bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l,
       stack.push_back({is, il + 1});
     }
   }
-  out.clear();
-  for (const auto& [axis, slack] : axes_) out.push_back({Vec3(axis.x, axis.y, axis.z), slack});
+  state.certificates.clear();
+  for (const auto& [axis, slack] : axes_) {
+    state.certificates.push_back({Vec3(axis.x, axis.y, axis.z), slack});
+  }
+  return true;
+}
+
+bool PenetrationMemo::Holds(const PairState& state, const CollisionMesh& small,
+                            const Pose& relative) const {
+  const Vec3 c = small.centre();
+  const Vec3 shift = relative.Apply(c) - state.relative.Apply(c);
+  const Eigen::Quaterniond turn =
+      relative.rotation.normalized() * state.relative.rotation.normalized().conjugate();
+  const double half_sine = std::min(1.0, turn.vec().norm());
+  if (state.steady_turn && 2 * half_sine > kSteadyTurn) return false;
+  const double spin = 2 * half_sine * small.radius();
+  for (const Certificate& cert : state.certificates) {
+    if (cert.slack + cert.axis.dot(shift) - spin <= 0) return false;
+  }
   return true;
 }
 
@@ -221,6 +254,7 @@ std::optional<Penetration> PenetrationMemo::Query(uint64_t pair, const Collision
     ++stats_.penetrations;
     return MeshPenetration(a, a_pose, b, b_pose, max_contacts);
   }
+  if (a.bvh().empty() || b.bvh().empty()) return std::nullopt;
   PairState& state = pairs_[pair];
   // The smaller mesh in the frame of the larger one (both may move).
   const bool a_small = a.vertices().size() <= b.vertices().size();
@@ -229,27 +263,18 @@ std::optional<Penetration> PenetrationMemo::Query(uint64_t pair, const Collision
   const Pose relative = (a_small ? b_pose : a_pose).Inverse() * (a_small ? a_pose : b_pose);
   // Surfaces that crossed at the last query usually still do: straight to the exact test.
   if (!state.crossed) {
-    if (state.certified) {
-      const Vec3 c = small.centre();
-      const Vec3 shift = relative.Apply(c) - state.relative.Apply(c);
-      const Eigen::Quaterniond turn =
-          relative.rotation.normalized() * state.relative.rotation.normalized().conjugate();
-      const double spin = 2 * std::min(1.0, turn.vec().norm()) * small.radius();
-      bool holds = true;
-      for (const Certificate& cert : state.certificates) {
-        if (cert.slack + cert.axis.dot(shift) - spin <= 0) {
-          holds = false;
-          break;
-        }
-      }
-      if (holds) return std::nullopt;
-    }
+    if (state.certified && Holds(state, small, relative)) return std::nullopt;
     const Eigen::Matrix3d r = relative.rotation.toRotationMatrix();
     const std::vector<Vec3>& from = small.vertices();
     scratch_.vertices.resize(from.size());
     for (size_t i = 0; i < from.size(); ++i) scratch_.vertices[i] = r * from[i] + relative.position;
     small.bvh().RefitInto(&scratch_.vertices, scratch_.bvh);
-    state.certified = Certify(scratch_.bvh, large.bvh(), state.certificates);
+    // Every coordinate either computation sees is within this of the origin.
+    const double scale =
+        small.bounds().lo.cwiseAbs().cwiseMax(small.bounds().hi.cwiseAbs()).norm() +
+        large.bounds().lo.cwiseAbs().cwiseMax(large.bounds().hi.cwiseAbs()).norm() +
+        relative.position.norm() + a_pose.position.norm() + b_pose.position.norm();
+    state.certified = Certify(scratch_.bvh, large.bvh(), scale, state);
     state.relative = relative;
     if (state.certified) return std::nullopt;
   }

@@ -76,7 +76,8 @@ class PenetrationMemo {
     bool certified = false;  // the certificates hold at `relative`
     Pose relative;           // the smaller mesh in the larger one's frame
     std::vector<Certificate> certificates;
-    bool crossed = false;  // the last exact test found a penetration
+    bool steady_turn = false;  // some certificates hold only while the pair does not turn
+    bool crossed = false;      // the last exact test found a penetration
   };
   struct AxisKey {
     double x, y, z;
@@ -88,7 +89,8 @@ class PenetrationMemo {
              (std::hash<double>()(k.z) * 961);
     }
   };
-  bool Certify(const TriangleBvh& s, const TriangleBvh& l, std::vector<Certificate>& out);
+  bool Certify(const TriangleBvh& s, const TriangleBvh& l, double scale, PairState& state);
+  bool Holds(const PairState& state, const CollisionMesh& small, const Pose& relative) const;
 
   std::unordered_map<uint64_t, PairState> pairs_;
   PlacedScratch scratch_;
