@@ -119,6 +119,9 @@ Certificate BoxCertificate(const Box& s, const Box& l) {
 // moves them no more than rounding does.
 constexpr double kSteadyTurn = 1e-14;
 
+// A triangle pair whose face normals certify it by this much is not tried on the other axes.
+constexpr double kEnoughSlack = 1e-5;
+
 // The separating-axis test FCL runs on two triangles (Intersect::intersect_Triangle: both
 // normals, the 9 edge-edge cross products, the 6 edge-normal cross products), with a margin:
 // the axis along which the smaller mesh's triangle \p s lies beyond \p l by the most more than
@@ -162,6 +165,8 @@ Certificate SatCertificate(const Tri& s, const Tri& l, double scale) {
   const double dn = 2 * (le[0] + le[1]), dm = 2 * (lf[0] + lf[1]);
   test(n, dn);
   test(m, dm);
+  // A normal with this much slack lasts long enough; the 15 other axes cost 90% of the test.
+  if (best.slack > kEnoughSlack) return best;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) test(e[i].cross(f[j]), 2 * (le[i] + lf[j]));
     test(e[i].cross(n), 2 * n.norm() + le[i] * dn);
