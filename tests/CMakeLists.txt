@@ -42,6 +42,8 @@ tcc_unit_test(plan
   unit/plan/sequence_test.cpp
   unit/plan/stn_solver_test.cpp)
 target_link_libraries(tcc_support_tests PRIVATE nlohmann_json::nlohmann_json)
+tcc_unit_test(collision
+  unit/collision/collision_test.cpp)
 tcc_unit_test(geometry
   unit/geometry/sweep_test.cpp)
 target_link_libraries(tcc_geometry_tests PRIVATE tcc::support)

@@ -5,7 +5,7 @@
 #include "tcc/geometry/assembly.h"
 #include "tcc/support/diagnostic_engine.h"
 
-#include "test_meshes.h"
+#include "../test_meshes.h"
 
 using namespace tcc;
 using geometry::SweepQuery;
