@@ -78,8 +78,8 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
   };
   const double reach = rh + w + rp + params.capture_margin;
   const Vec3 mid = lateral(std::clamp(0.5 * (b0 + b1), zlo, zhi));
-  if (lateral(std::clamp(b0, zlo, zhi)).norm() > reach && lateral(std::clamp(b1, zlo, zhi)).norm() > reach &&
-      mid.norm() > reach) {
+  if (lateral(std::clamp(b0, zlo, zhi)).norm() > reach &&
+      lateral(std::clamp(b1, zlo, zhi)).norm() > reach && mid.norm() > reach) {
     return out;
   }
   out.active = true;
@@ -111,7 +111,8 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
     if (x >= w && rp < rh) continue;  // inside the bore: the walls below
     const double interference = em + rp - (rh + w - x);
     if (interference > 0) {
-      Vec3 n = em > 1e-9 ? Vec3(Vec3(-ehat.x(), -ehat.y(), -end.s).normalized()) : Vec3(0, 0, -end.s);
+      Vec3 n =
+          em > 1e-9 ? Vec3(Vec3(-ehat.x(), -ehat.y(), -end.s).normalized()) : Vec3(0, 0, -end.s);
       add(axis_at(end.b) + rp * ehat, n, interference / kSqrt2, end.id * 10 + 1);
     }
   }
@@ -136,8 +137,9 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
   return out;
 }
 
-std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
-                               const Pose& hole_body, const ContactParams& params) {
+std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body,
+                               const CylinderGeom& hole, const Pose& hole_body,
+                               const ContactParams& params) {
   const Pose hinv = (hole_body * hole.frame).Inverse();
   const Pose pw = peg_body * peg.frame;
   const Vec3 e0 = hinv.Apply(pw.Apply(Vec3(0, 0, peg.z0)));
@@ -145,7 +147,8 @@ std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body, co
   const Vec3 d = e1 - e0;
   if (d.norm() < 1e-9 || std::abs(d.z()) / d.norm() < params.align_cos) return std::nullopt;
   const Vec3 tip = e0.z() > e1.z() ? e0 : e1;
-  if (Vec3(tip.x(), tip.y(), 0).norm() > hole.radius + hole.chamfer + params.capture_margin) return std::nullopt;
+  if (Vec3(tip.x(), tip.y(), 0).norm() > hole.radius + hole.chamfer + params.capture_margin)
+    return std::nullopt;
   if (tip.z() < hole.z0 - 0.01 || tip.z() > hole.z1 + params.capture_margin) return std::nullopt;
   return tip.z() - hole.z0;
 }
@@ -199,7 +202,8 @@ struct ContactModel::Impl {
     }
     double drag = params.friction * normal_sum;
     if (m.clearance > 0 && m.clearance < params.loose_clearance && m.engaged > 0) {
-      drag += std::min(params.fit_max, params.fit_coefficient / m.clearance) * std::min(1.0, m.engaged / 1e-3);
+      drag += std::min(params.fit_max, params.fit_coefficient / m.clearance) *
+              std::min(1.0, m.engaged / 1e-3);
     }
     if (drag > 0) {
       double v_axial = sign * velocity.dot(m.axis);  // the peg's velocity along the hole axis
@@ -210,7 +214,8 @@ struct ContactModel::Impl {
     out->engaged = std::max(out->engaged, m.engaged);
   }
 
-  bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt, ContactResult* out) {
+  bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt,
+                ContactResult* out) {
     bool any = false;
     int pair = 0;
     for (const CylinderGeom& a : bodies[moving].cylinders) {
@@ -290,7 +295,8 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
   ContactResult out;
   const Aabb box = Transformed(m.local[moving], m.poses[moving]);
   if (box.empty()) return out;
-  if (m.list_body != moving || (m.poses[moving].position - m.list_position).norm() > kNeighbourMargin / 2) {
+  if (m.list_body != moving ||
+      (m.poses[moving].position - m.list_position).norm() > kNeighbourMargin / 2) {
     m.BuildNeighbours(moving, box);
   }
   m.next_depth.clear();

@@ -45,8 +45,8 @@ struct ContactBody {
 };
 
 struct ContactPoint {
-  Vec3 point;      // cell frame
-  Vec3 normal;     // unit, the direction of the force on the moving body
+  Vec3 point;   // cell frame
+  Vec3 normal;  // unit, the direction of the force on the moving body
   double depth = 0;
   int other = -1;  // the body touched
   int id = 0;      // stable across cycles, for the damping term
@@ -58,8 +58,8 @@ struct ContactPoint {
 struct MatingResult {
   bool active = false;
   std::vector<ContactPoint> points;
-  double engaged = 0;    // length of peg inside the bore beyond the chamfer (m)
-  double clearance = 0;  // radial (m)
+  double engaged = 0;         // length of peg inside the bore beyond the chamfer (m)
+  double clearance = 0;       // radial (m)
   Vec3 axis = Vec3::UnitZ();  // the hole's axis (into the hole) in the cell frame
 };
 MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
@@ -68,20 +68,21 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
 /// How far the peg's leading end is past the hole's entry (m), and the hole's depth, when the
 /// pair is aligned and near; nullopt otherwise. For screws, whose threads the contact model
 /// does not resolve.
-std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
-                               const Pose& hole_body, const ContactParams& params);
+std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body,
+                               const CylinderGeom& hole, const Pose& hole_body,
+                               const ContactParams& params);
 
 struct ContactResult {
   Vec3 force = Vec3::Zero();   // on the moving body, cell frame
   Vec3 torque = Vec3::Zero();  // about the reference point
   bool touching = false;
   double max_depth = 0;
-  std::vector<int> others;     // bodies touched
+  std::vector<int> others;  // bodies touched
   /// Sum of k * n * n^T over the contacts (cell frame): what the force controller's implicit
   /// step needs to stay stable for any damping.
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();
-  bool mated = false;          // an analytic pair is active
-  double engaged = 0;          // of the deepest active pair
+  bool mated = false;  // an analytic pair is active
+  double engaged = 0;  // of the deepest active pair
 };
 
 class ContactModel {

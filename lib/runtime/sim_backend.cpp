@@ -75,7 +75,8 @@ SimBackend::SimBackend(const Bundle& bundle, const SimOptions& options)
 bool SimBackend::InFeeder(size_t i, bool in_world) const {
   const Part& p = bundle_.parts[i];
   if (p.fixed || in_world) return false;
-  if ((p.start.position - p.assembled.position).norm() > 1e-9 || p.start.rotation.angularDistance(p.assembled.rotation) > 1e-9) {
+  if ((p.start.position - p.assembled.position).norm() > 1e-9 ||
+      p.start.rotation.angularDistance(p.assembled.rotation) > 1e-9) {
     return false;
   }
   for (const Task& t : bundle_.tasks) {
@@ -131,7 +132,8 @@ std::string SimBackend::Begin(const Activity& a) {
     guarded_ = skill == "guarded_cartesian";
     std::optional<Pose> goal = PoseOf(a, "goal");
     if (!goal) return "no goal pose";
-    double speed = std::min(Num(a, "speed", guarded_ ? k_.guarded_speed : rb.max_speed), rb.max_speed);
+    double speed =
+        std::min(Num(a, "speed", guarded_ ? k_.guarded_speed : rb.max_speed), rb.max_speed);
     double acc = std::min(Num(a, "acceleration", rb.max_acceleration), rb.max_acceleration);
     if (speed <= 0 || acc <= 0) return "speed and acceleration must be positive";
     move_ = CartesianMove(s_.tcp, *goal, speed, acc, k_.angular_speed, k_.angular_acceleration);
@@ -164,7 +166,8 @@ std::string SimBackend::Begin(const Activity& a) {
     return "";
   }
   if (skill == "screw_in") {
-    task_frame_ = PoseOf(a, "task_frame").value_or(Pose{s_.tcp.position, Eigen::Quaterniond::Identity()});
+    task_frame_ =
+        PoseOf(a, "task_frame").value_or(Pose{s_.tcp.position, Eigen::Quaterniond::Identity()});
     threshold_ = Num(a, "torque", 0);
     screw_speed_ = Num(a, "speed", 2 * std::numbers::pi);
     timeout_ = Num(a, "timeout", std::numeric_limits<double>::infinity());
@@ -209,11 +212,15 @@ double SimBackend::SeatTravel() const {
           CylinderGeom peg, hole;
           peg.frame = screw.features.count(pc.feature) ? screw.features.at(pc.feature) : Pose{};
           peg.radius = pc.radius, peg.z0 = pc.z_min, peg.z1 = pc.z_max;
-          hole.frame = bundle_.parts[j].features.count(hc.feature) ? bundle_.parts[j].features.at(hc.feature) : Pose{};
+          hole.frame = bundle_.parts[j].features.count(hc.feature)
+                           ? bundle_.parts[j].features.at(hc.feature)
+                           : Pose{};
           hole.radius = hc.radius, hole.z0 = hc.z_min, hole.z1 = hc.z_max, hole.hole = true;
           hole.chamfer = hc.chamfer >= 0 ? hc.chamfer : params.chamfer;
-          std::optional<double> depth = PegDepth(peg, part_pose_[held_], hole, part_pose_[j], params);
-          if (depth) return std::max(0.0, std::min(pc.z_max - pc.z_min, hc.z_max - hc.z_min) - *depth);
+          std::optional<double> depth =
+              PegDepth(peg, part_pose_[held_], hole, part_pose_[j], params);
+          if (depth)
+            return std::max(0.0, std::min(pc.z_max - pc.z_min, hc.z_max - hc.z_min) - *depth);
         }
       }
     }
@@ -230,11 +237,19 @@ std::string SimBackend::Step() {
       vel_ = move_.Velocity(t);
       SetTcp(move_.At(t));
       break;
-    case Mode::kForce: ForceStep(t); break;
-    case Mode::kScrew: ScrewStep(); break;
-    case Mode::kStop: StopStep(); break;
+    case Mode::kForce:
+      ForceStep(t);
+      break;
+    case Mode::kScrew:
+      ScrewStep();
+      break;
+    case Mode::kStop:
+      StopStep();
+      break;
     case Mode::kTimed:
-    case Mode::kIdle: vel_.setZero(); break;
+    case Mode::kIdle:
+      vel_.setZero();
+      break;
   }
   UpdateSensors(t);
   if (act_done_ || mode_ == Mode::kStop || mode_ == Mode::kIdle) return "";
@@ -249,7 +264,9 @@ void SimBackend::ForceStep(double t) {
   Vec3 error = Vec3(0, 0, f_des_) - f_task;
   // Backward-Euler step of v = D (F_des - F(x)): stable for any damping and contact stiffness.
   Eigen::Matrix3d k_task = r.transpose() * contact_result_.stiffness * r;
-  Eigen::Matrix3d system = Eigen::Matrix3d::Identity() + damping_ * k_task * (dt_ + ContactParams{}.damping / ContactParams{}.stiffness);
+  Eigen::Matrix3d system =
+      Eigen::Matrix3d::Identity() +
+      damping_ * k_task * (dt_ + ContactParams{}.damping / ContactParams{}.stiffness);
   Vec3 v_task = system.ldlt().solve(damping_ * error);
   Vec3 v = r * v_task;
   double vmax = bundle_.robot.max_speed;
@@ -279,7 +296,8 @@ void SimBackend::ScrewStep() {
     Vec3 axis_tcp = s_.tcp.rotation.conjugate() * axis_;
     Pose turn{Vec3::Zero(), Eigen::Quaterniond(Eigen::AngleAxisd(w * dt_, axis_tcp))};
     Pose part_in_tcp = grip_;
-    grip_ = Pose{turn.Apply(part_in_tcp.position), (turn.rotation * part_in_tcp.rotation).normalized()};
+    grip_ =
+        Pose{turn.Apply(part_in_tcp.position), (turn.rotation * part_in_tcp.rotation).normalized()};
     SetTcp(s_.tcp);
   }
 }

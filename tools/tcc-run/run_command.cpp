@@ -18,16 +18,19 @@
 #include "tcc/support/diagnostic_render.h"
 #include "tcc/support/file_system.h"
 #include "tcc/support/strings.h"
+
 #include "terminal.h"
 
 namespace tcc::tool {
 
 namespace {
 
-void PrintDiagnostics(const RunOptions& o, const DiagnosticEngine& diags, const SourceManager& sources) {
+void PrintDiagnostics(const RunOptions& o, const DiagnosticEngine& diags,
+                      const SourceManager& sources) {
   TextRenderOptions to;
   const char* no_color = std::getenv("NO_COLOR");
-  to.color = o.color == "always" || (o.color == "auto" && isatty(STDERR_FILENO) && !(no_color && *no_color));
+  to.color = o.color == "always" ||
+             (o.color == "auto" && isatty(STDERR_FILENO) && !(no_color && *no_color));
   to.show_caret = !o.no_caret;
   std::cerr << RenderText(diags.Sorted(), sources, to, diags.dropped());
   std::string summary = FormatSummary(diags.error_count(), diags.warning_count());
@@ -42,7 +45,8 @@ int Usage(const std::string& message) {
 bool WriteOutput(const std::string& path, const std::string& text, const char* what) {
   std::string error = WriteFileAtomically(path, text);
   if (error.empty()) return true;
-  std::cerr << "tcc-run: error: cannot write the " << what << " " << Quote(path) << ": " << error << "\n";
+  std::cerr << "tcc-run: error: cannot write the " << what << " " << Quote(path) << ": " << error
+            << "\n";
   return false;
 }
 
@@ -61,7 +65,8 @@ int Replay(const RunOptions& o) {
     printer.Emit(e);
     if (e.kind == "end") outcome = e.Get("outcome");
   }
-  if (outcome.empty()) std::cout << "(the trace ends without the run's end: the run was cut short)\n";
+  if (outcome.empty())
+    std::cout << "(the trace ends without the run's end: the run was cut short)\n";
   if (!o.plot.empty()) {
     runtime::PlotOptions po;
     po.task = o.plot_task;
@@ -73,7 +78,8 @@ int Replay(const RunOptions& o) {
   return outcome == "success" ? kExitOk : kExitFailed;
 }
 
-bool ParseInjections(const RunOptions& o, const runtime::Bundle& bundle, std::vector<runtime::Injection>* out) {
+bool ParseInjections(const RunOptions& o, const runtime::Bundle& bundle,
+                     std::vector<runtime::Injection>* out) {
   std::vector<std::string> paths = runtime::StatePaths(bundle);
   for (const std::string& text : o.inject) {
     runtime::Injection inj;
@@ -103,7 +109,9 @@ int RunCommand(const RunOptions& o) {
   if (!o.replay.empty()) return Replay(o);
   if (o.bundle.empty()) return Usage("no bundle given (run 'tcc-run --help')");
   if (!o.robot.empty() && (o.teach || o.step || !o.inject.empty() || !o.world.empty())) {
-    return Usage("--teach, --step, --inject and --world need --sim: the robot runs the compiled program by itself");
+    return Usage(
+        "--teach, --step, --inject and --world need --sim: the robot runs the compiled program by "
+        "itself");
   }
   if (!(o.max_time > 0)) return Usage("--max-time must be positive");
   runtime::UrTarget target;
@@ -120,7 +128,8 @@ int RunCommand(const RunOptions& o) {
   std::optional<runtime::AnswersFile> answers;
   std::optional<runtime::WorldFile> world;
   if (loaded && !o.answers.empty()) answers = pipeline::LoadAnswers(o.answers, sources, diags);
-  if (loaded && !o.world.empty()) world = pipeline::LoadWorld(o.world, loaded->bundle, sources, diags);
+  if (loaded && !o.world.empty())
+    world = pipeline::LoadWorld(o.world, loaded->bundle, sources, diags);
   std::optional<std::string> program;
   std::string program_name;
   if (loaded && !o.robot.empty()) {
@@ -128,7 +137,8 @@ int RunCommand(const RunOptions& o) {
     program = pipeline::ReadBundleFile(*loaded, program_name);
     if (!program) {
       diags.Report(DiagCode::kRobotProgramMissing, SourceLoc{sources.Find(o.bundle), 0, 0, 0, ""},
-                   "no URScript program " + Quote(program_name) + " next to the bundle; `tcc compile` writes it");
+                   "no URScript program " + Quote(program_name) +
+                       " next to the bundle; `tcc compile` writes it");
     }
   }
   PrintDiagnostics(o, diags, sources);
@@ -138,8 +148,8 @@ int RunCommand(const RunOptions& o) {
   if (!ParseInjections(o, bundle, &injections)) return kExitUsage;
   if (o.check) {
     size_t states = runtime::StatePaths(bundle).size();
-    std::cout << o.bundle << ": valid bundle '" << bundle.name << "': " << bundle.tasks.size() << " task(s), "
-              << states << " state(s)\n";
+    std::cout << o.bundle << ": valid bundle '" << bundle.name << "': " << bundle.tasks.size()
+              << " task(s), " << states << " state(s)\n";
     return kExitOk;
   }
   std::unique_ptr<runtime::Backend> backend;
@@ -194,7 +204,8 @@ int RunCommand(const RunOptions& o) {
     std::cerr << "tcc-run: error: writing the trace " << Quote(o.trace) << " failed\n";
     code = kExitFailed;
   }
-  if (!o.taught.empty() && !WriteOutput(o.taught, runtime::RenderTaught(bundle, result.taught), "taught values")) {
+  if (!o.taught.empty() &&
+      !WriteOutput(o.taught, runtime::RenderTaught(bundle, result.taught), "taught values")) {
     code = kExitFailed;
   }
   if (!o.plot.empty()) {
