@@ -51,8 +51,8 @@ class CollisionMesh {
   bool degenerate_ = false;
   uint64_t hash_ = 0;
   mutable std::once_flag penetration_once_;
-  mutable std::shared_ptr<const PenetrationTree>
-      penetration_;  // shared_ptr: an incomplete type here
+  // A shared_ptr because PenetrationTree is incomplete here (its deleter comes with it).
+  mutable std::shared_ptr<const PenetrationTree> penetration_;
 };
 
 /// The content hash of a mesh (vertices and triangles, bit for bit).
