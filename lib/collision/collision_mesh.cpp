@@ -26,8 +26,9 @@ uint64_t MeshHash(const model::Mesh& mesh) {
   uint64_t h = 14695981039346656037ull;
   h = Fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3), h);
   h = Fnv1a(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]), h);
-  size_t counts[2] = {mesh.vertices.size(), mesh.triangles.size()};
-  return Fnv1a(counts, sizeof(counts), h);
+  const uint64_t vertices = mesh.vertices.size(), triangles = mesh.triangles.size();
+  h = Fnv1a(&vertices, sizeof(vertices), h);
+  return Fnv1a(&triangles, sizeof(triangles), h);
 }
 
 CollisionMesh::CollisionMesh(const model::Mesh& mesh)
