@@ -47,6 +47,8 @@ tcc_unit_test(plan
 # The anchoring and plan tests read their workflows (and world files) with lib/load.
 target_link_libraries(tcc_plan_tests PRIVATE tcc::load)
 target_link_libraries(tcc_support_tests PRIVATE nlohmann_json::nlohmann_json)
+tcc_unit_test(collision
+  unit/collision/collision_test.cpp)
 tcc_unit_test(geometry
   unit/geometry/sweep_test.cpp)
 target_link_libraries(tcc_geometry_tests PRIVATE tcc::support)

@@ -1,12 +1,12 @@
 // Contact forces: an AABB broad phase with neighbour lists, the analytic peg/hole model for
-// mating cylinder pairs, and FCL mesh penetration for everything else.
+// mating cylinder pairs, and lib/collision's mesh penetration for everything else.
 #include "contact.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include <fcl/fcl.h>
+#include "tcc/collision/penetration.h"
 
 namespace tcc::runtime {
 
@@ -54,13 +54,6 @@ Aabb LocalAabb(const ContactBody& b) {
   return box;
 }
 
-fcl::Transform3d ToFcl(const Pose& p) {
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.linear() = p.rotation.toRotationMatrix();
-  t.translation() = p.position;
-  return t;
-}
-
 }  // namespace
 
 MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
@@ -85,8 +78,8 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
   };
   const double reach = rh + w + rp + params.capture_margin;
   const Vec3 mid = lateral(std::clamp(0.5 * (b0 + b1), zlo, zhi));
-  if (lateral(std::clamp(b0, zlo, zhi)).norm() > reach && lateral(std::clamp(b1, zlo, zhi)).norm() > reach &&
-      mid.norm() > reach) {
+  if (lateral(std::clamp(b0, zlo, zhi)).norm() > reach &&
+      lateral(std::clamp(b1, zlo, zhi)).norm() > reach && mid.norm() > reach) {
     return out;
   }
   out.active = true;
@@ -118,7 +111,8 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
     if (x >= w && rp < rh) continue;  // inside the bore: the walls below
     const double interference = em + rp - (rh + w - x);
     if (interference > 0) {
-      Vec3 n = em > 1e-9 ? Vec3(Vec3(-ehat.x(), -ehat.y(), -end.s).normalized()) : Vec3(0, 0, -end.s);
+      Vec3 n =
+          em > 1e-9 ? Vec3(Vec3(-ehat.x(), -ehat.y(), -end.s).normalized()) : Vec3(0, 0, -end.s);
       add(axis_at(end.b) + rp * ehat, n, interference / kSqrt2, end.id * 10 + 1);
     }
   }
@@ -143,8 +137,9 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
   return out;
 }
 
-std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
-                               const Pose& hole_body, const ContactParams& params) {
+std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body,
+                               const CylinderGeom& hole, const Pose& hole_body,
+                               const ContactParams& params) {
   const Pose hinv = (hole_body * hole.frame).Inverse();
   const Pose pw = peg_body * peg.frame;
   const Vec3 e0 = hinv.Apply(pw.Apply(Vec3(0, 0, peg.z0)));
@@ -152,7 +147,8 @@ std::optional<double> PegDepth(const CylinderGeom& peg, const Pose& peg_body, co
   const Vec3 d = e1 - e0;
   if (d.norm() < 1e-9 || std::abs(d.z()) / d.norm() < params.align_cos) return std::nullopt;
   const Vec3 tip = e0.z() > e1.z() ? e0 : e1;
-  if (Vec3(tip.x(), tip.y(), 0).norm() > hole.radius + hole.chamfer + params.capture_margin) return std::nullopt;
+  if (Vec3(tip.x(), tip.y(), 0).norm() > hole.radius + hole.chamfer + params.capture_margin)
+    return std::nullopt;
   if (tip.z() < hole.z0 - 0.01 || tip.z() > hole.z1 + params.capture_margin) return std::nullopt;
   return tip.z() - hole.z0;
 }
@@ -162,8 +158,10 @@ struct ContactModel::Impl {
   ContactParams params;
   std::vector<Pose> poses;
   std::vector<Aabb> local, world;
-  std::vector<std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>>> models;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  // Per body; null without a mesh. Bodies with the same mesh share one (the cache's).
+  std::vector<std::shared_ptr<const collision::CollisionMesh>> meshes;
+  // Remembers which pairs are apart, so that most steps skip the exact penetration test.
+  collision::PenetrationMemo memo;
   std::map<long, double> prev_depth, next_depth;
   // Neighbour list of the moving body: bodies near its AABB when the list was built.
   int list_body = -1;
@@ -204,7 +202,8 @@ struct ContactModel::Impl {
     }
     double drag = params.friction * normal_sum;
     if (m.clearance > 0 && m.clearance < params.loose_clearance && m.engaged > 0) {
-      drag += std::min(params.fit_max, params.fit_coefficient / m.clearance) * std::min(1.0, m.engaged / 1e-3);
+      drag += std::min(params.fit_max, params.fit_coefficient / m.clearance) *
+              std::min(1.0, m.engaged / 1e-3);
     }
     if (drag > 0) {
       double v_axial = sign * velocity.dot(m.axis);  // the peg's velocity along the hole axis
@@ -215,7 +214,8 @@ struct ContactModel::Impl {
     out->engaged = std::max(out->engaged, m.engaged);
   }
 
-  bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt, ContactResult* out) {
+  bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt,
+                ContactResult* out) {
     bool any = false;
     int pair = 0;
     for (const CylinderGeom& a : bodies[moving].cylinders) {
@@ -233,25 +233,18 @@ struct ContactModel::Impl {
   }
 
   void Mesh(int moving, int j, const Vec3& ref, double dt, ContactResult* out) {
-    if (!objects[moving] || !objects[j]) return;
-    objects[moving]->setTransform(ToFcl(poses[moving]));
-    objects[moving]->computeAABB();
-    fcl::CollisionRequestd request(8, true);
-    fcl::CollisionResultd result;
+    if (!meshes[moving] || !meshes[j]) return;
     ++narrow_calls;
-    fcl::collide(objects[moving].get(), objects[j].get(), request, result);
-    if (!result.isCollision()) return;
-    const fcl::Contactd* deepest = nullptr;
-    for (size_t i = 0; i < result.numContacts(); ++i) {
-      const fcl::Contactd& c = result.getContact(i);
-      if (!deepest || c.penetration_depth > deepest->penetration_depth) deepest = &c;
-    }
-    double depth = std::max(deepest->penetration_depth, 1e-7);
-    // FCL's normal points from the first object (the moving one) to the second.
-    Vec3 force = -Force(static_cast<long>(j) << 20 | 0xff, depth, dt) * Vec3(deepest->normal);
+    uint64_t pair = static_cast<uint64_t>(moving) << 32 | static_cast<uint32_t>(j);
+    std::optional<collision::Penetration> p =
+        memo.Query(pair, *meshes[moving], poses[moving], *meshes[j], poses[j]);
+    if (!p) return;
+    double depth = std::max(p->depth, 1e-7);
+    // The normal points from the first mesh (the moving one) into the second.
+    Vec3 force = -Force(static_cast<long>(j) << 20 | 0xff, depth, dt) * p->normal;
     out->force += force;
-    out->torque += (Vec3(deepest->pos) - ref).cross(force);
-    Vec3 n = Vec3(deepest->normal).normalized();
+    out->torque += (p->point - ref).cross(force);
+    Vec3 n = p->normal.normalized();
     out->stiffness += params.stiffness * n * n.transpose();
     out->max_depth = std::max(out->max_depth, depth);
     out->touching = true;
@@ -267,24 +260,13 @@ ContactModel::ContactModel(std::vector<ContactBody> bodies, const ContactParams&
   m.poses.assign(n, Pose{});
   m.local.resize(n);
   m.world.resize(n);
-  m.models.resize(n);
-  m.objects.resize(n);
+  m.meshes.resize(n);
   for (size_t i = 0; i < n; ++i) {
     m.local[i] = LocalAabb(m.bodies[i]);
     m.world[i] = m.local[i];
     const model::Mesh* mesh = m.bodies[i].mesh;
     if (!mesh || mesh->triangles.empty()) continue;
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    std::vector<fcl::Vector3d> vertices(mesh->vertices.begin(), mesh->vertices.end());
-    std::vector<fcl::Triangle> triangles;
-    triangles.reserve(mesh->triangles.size());
-    for (const auto& t : mesh->triangles) triangles.emplace_back(t[0], t[1], t[2]);
-    bvh->beginModel();
-    bvh->addSubModel(vertices, triangles);
-    bvh->endModel();
-    m.models[i] = bvh;
-    m.objects[i] = std::make_unique<fcl::CollisionObjectd>(bvh);
-    m.objects[i]->computeAABB();
+    m.meshes[i] = collision::MeshCache::Shared().Get(*mesh);
   }
 }
 
@@ -294,10 +276,6 @@ void ContactModel::SetPose(int body, const Pose& pose) {
   Impl& m = *impl_;
   m.poses[body] = pose;
   m.world[body] = Transformed(m.local[body], pose);
-  if (m.objects[body]) {
-    m.objects[body]->setTransform(ToFcl(pose));
-    m.objects[body]->computeAABB();
-  }
   if (body != m.list_body) m.list_body = -1;  // a static body moved: rebuild lists
 }
 
@@ -305,6 +283,7 @@ const Pose& ContactModel::pose(int body) const { return impl_->poses[body]; }
 const std::string& ContactModel::name(int body) const { return impl_->bodies[body].name; }
 int ContactModel::size() const { return static_cast<int>(impl_->bodies.size()); }
 size_t ContactModel::narrow_phase_calls() const { return impl_->narrow_calls; }
+size_t ContactModel::penetration_tests() const { return impl_->memo.stats().penetrations; }
 
 void ContactModel::ResetHistory() {
   impl_->prev_depth.clear();
@@ -316,7 +295,8 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
   ContactResult out;
   const Aabb box = Transformed(m.local[moving], m.poses[moving]);
   if (box.empty()) return out;
-  if (m.list_body != moving || (m.poses[moving].position - m.list_position).norm() > kNeighbourMargin / 2) {
+  if (m.list_body != moving ||
+      (m.poses[moving].position - m.list_position).norm() > kNeighbourMargin / 2) {
     m.BuildNeighbours(moving, box);
   }
   m.next_depth.clear();
