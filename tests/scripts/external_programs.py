@@ -85,6 +85,19 @@ def strip_heredocs(text):
     return "\n".join(out)
 
 
+def closing_paren(line, start):
+    """The index of the `)` that closes the `(` at \\p start (the end of the line if none)."""
+    depth = 0
+    for j in range(start, len(line)):
+        if line[j] == "(":
+            depth += 1
+        elif line[j] == ")":
+            depth -= 1
+            if depth == 0:
+                return j
+    return len(line)
+
+
 def split_commands(line):
     """Splits one line of shell into simple commands: at ; | & ( ) { } and the keywords that
     start a command list, outside quotes; `$(...)` and backquotes inside any quotes except
@@ -104,17 +117,8 @@ def split_commands(line):
             i += 2
             continue
         if line.startswith("$((", i) or (quote is None and line.startswith("((", i)):
-            depth, j = 0, i
-            while j < n:
-                if line[j] == "(":
-                    depth += 1
-                elif line[j] == ")":
-                    depth -= 1
-                    if depth == 0:
-                        break
-                j += 1
             cur.append("$ARITH")
-            i = j + 1
+            i = closing_paren(line, line.index("(", i)) + 1
             continue
         if line.startswith("$(", i) or c == "`":
             if c == "`":
@@ -122,15 +126,7 @@ def split_commands(line):
                 j = n if j < 0 else j
                 inner, i = line[i + 1:j], j + 1
             else:
-                depth, j = 0, i + 1
-                while j < n:
-                    if line[j] == "(":
-                        depth += 1
-                    elif line[j] == ")":
-                        depth -= 1
-                        if depth == 0:
-                            break
-                    j += 1
+                j = closing_paren(line, i + 1)
                 inner, i = line[i + 2:j], j + 1
             parts.extend(split_commands(inner))
             cur.append("$SUB")
