@@ -17,7 +17,9 @@ endfunction()
 tcc_unit_test(support
   unit/support/diagnostic_engine_test.cpp
   unit/support/render_test.cpp
-  unit/support/strings_test.cpp)
+  unit/support/strings_test.cpp
+  unit/support/text_out_test.cpp)
+target_link_libraries(tcc_support_tests PRIVATE nlohmann_json::nlohmann_json)  # the oracle
 tcc_unit_test(model
   unit/model/units_test.cpp
   unit/model/node_test.cpp

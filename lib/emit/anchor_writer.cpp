@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
-
-#include "json_string.h"
 
 namespace tcc::emit {
 
@@ -30,7 +29,7 @@ std::string JsonPose(const model::Pose& p) {
 
 std::string JsonNames(const std::vector<std::string>& names) {
   std::string s = "[";
-  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + JsonString(names[i]);
+  for (size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + JsonQuote(names[i]);
   return s + "]";
 }
 
@@ -46,7 +45,7 @@ std::string AnchoringJson(const model::Project& project, const model::WorldModel
   const model::Anchoring& an = anchoring;
   std::string s = "{\n  \"complete\": " + std::string(an.complete ? "true" : "false");
   if (an.complete) s += ",\n  \"cost\": " + Num(an.cost);
-  s += ",\n  \"world\": " + JsonString(world.path);
+  s += ",\n  \"world\": " + JsonQuote(world.path);
   if (!an.complete) {
     std::vector<std::string> unserved, usable;
     for (int i : an.unserved) unserved.push_back(project.templates[i].name);
@@ -60,9 +59,9 @@ std::string AnchoringJson(const model::Project& project, const model::WorldModel
     const model::PartTemplate& t = project.templates[i];
     const model::TemplateAnchor& ta = an.templates[i];
     const model::PerceivedPart& p = world.parts[ta.perceived];
-    s += std::string(i ? "," : "") + "\n    {\"template\": " + JsonString(t.name) +
-         ", \"type\": " + JsonString(t.type) + ", \"part\": " + JsonString(t.part) +
-         ", \"perceived\": " + JsonString(p.name) + ", \"perceived_type\": " + JsonString(p.type) +
+    s += std::string(i ? "," : "") + "\n    {\"template\": " + JsonQuote(t.name) +
+         ", \"type\": " + JsonQuote(t.type) + ", \"part\": " + JsonQuote(t.part) +
+         ", \"perceived\": " + JsonQuote(p.name) + ", \"perceived_type\": " + JsonQuote(p.type) +
          ", \"distance\": " + Num(ta.distance) + ",\n     \"start\": " + JsonPose(p.pose) +
          ",\n     \"goal\": " + (ta.goal ? JsonPose(*ta.goal) : "null") + "}";
   }
@@ -72,8 +71,8 @@ std::string AnchoringJson(const model::Project& project, const model::WorldModel
     const model::PartTemplate& t = project.templates[i];
     if (!t.goal || !t.goal->is_region() || !an.templates[i].goal) continue;
     const model::TemplateAnchor& ta = an.templates[i];
-    s += std::string(first ? "" : ",") + "\n    {\"template\": " + JsonString(t.name) +
-         ", \"region\": " + JsonString(RegionName(*t.goal)) +
+    s += std::string(first ? "" : ",") + "\n    {\"template\": " + JsonQuote(t.name) +
+         ", \"region\": " + JsonQuote(RegionName(*t.goal)) +
          ", \"position\": " + JsonVec(ta.goal->position) + ", \"footprint\": [" +
          Num(ta.footprint.x) + ", " + Num(ta.footprint.y) + "]}";
     first = false;

@@ -1,9 +1,11 @@
 // The liaison and precedence graphs as JSON (NetworkX node-link), DOT and text.
 #include "tcc/emit/assembly_graphs.h"
 
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
+#include "tcc/support/text_escape.h"
 
-#include "json_writer.h"
+#include "number_text.h"
 
 namespace tcc::emit {
 
@@ -20,16 +22,6 @@ std::string VectorText(const model::Vec3& v) {
 }
 
 std::string Mm(double m) { return FormatSignificant(m * 1000, 3) + " mm"; }
-
-// Names are identifiers; labels may hold DOT's own escapes ("\n"), so only quotes are escaped.
-std::string DotQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string ReasonKind(const model::PrecedenceEdge& e) {
   bool blocking = false, user = false;
@@ -104,7 +96,7 @@ std::string LiaisonDot(const model::Project& project, const model::LiaisonGraph&
     std::vector<std::string> names;
     for (int t : e.tasks) names.push_back(TaskName(project, t));
     s += "  " + DotQuote(PartName(project, e.a)) + " -- " + DotQuote(PartName(project, e.b));
-    s += e.tasks.empty() ? " [style=dashed]" : " [label=" + DotQuote(Join(names, "\\n")) + "]";
+    s += e.tasks.empty() ? " [style=dashed]" : " [label=" + DotQuote(Join(names, "\n")) + "]";
     s += ";\n";
   }
   return s + "}\n";
@@ -209,7 +201,7 @@ std::string PrecedenceDot(const model::Project& project, const model::Precedence
   s += "digraph precedence {\n  rankdir=LR;\n  node [shape=box];\n";
   for (int t : g.tasks) {
     const model::Task& task = project.tasks[t];
-    std::string label = task.name + "\\n" + std::string(model::TaskTypeName(task.type));
+    std::string label = task.name + "\n" + std::string(model::TaskTypeName(task.type));
     if (task.moving.valid()) label += " " + PartName(project, task.moving.part_index);
     s += "  " + DotQuote(task.name) + " [label=" + DotQuote(label) + "];\n";
   }
@@ -225,7 +217,7 @@ std::string PrecedenceDot(const model::Project& project, const model::Precedence
     }
     if (user) why.push_back("after:");
     s += "  " + DotQuote(TaskName(project, e.before)) + " -> " +
-         DotQuote(TaskName(project, e.after)) + " [label=" + DotQuote(Join(why, "\\n")) +
+         DotQuote(TaskName(project, e.after)) + " [label=" + DotQuote(Join(why, "\n")) +
          (user && why.size() == 1 ? ", style=dashed" : "") + "];\n";
   }
   return s + "}\n";

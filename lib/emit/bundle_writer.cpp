@@ -304,7 +304,7 @@ class TaskFsmWriter {
   static json CallArg(const json& v) {
     if (v.contains("value") && (v["value"].is_primitive())) return v["value"];
     if (v.contains("expr")) return v["expr"];
-    return v.is_primitive() ? v : json(v.dump());
+    return v.is_primitive() ? v : json(v.dump(-1, ' ', false, json::error_handler_t::replace));
   }
 
   static std::optional<Value> FromJson(const json& j, const model::Type& t) {
@@ -555,7 +555,7 @@ BundleOutput WriteBundle(const BundleInput& in, DiagnosticEngine& diags) {
                      {"max_speed", 1.0},
                      {"max_acceleration", 2.0},
                      {"max_force", 150.0}};
-  out.json = bundle.dump(1) + "\n";
+  out.json = bundle.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
   return out;
 }
 

@@ -1,19 +1,8 @@
 #include "tcc/emit/fsm_dot.h"
 
-namespace tcc::emit {
+#include "tcc/support/text_escape.h"
 
-std::string DotQuote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
+namespace tcc::emit {
 
 std::string WorkflowDot(const std::string& name, const model::FlatWorkflow& wf, const std::vector<std::string>& order) {
   std::string out = "digraph " + DotQuote(name + " workflow") + " {\n  rankdir=TB;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n";

@@ -3,9 +3,11 @@
 #include <cmath>
 
 #include "tcc/emit/schedule.h"
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
+#include "tcc/support/text_escape.h"
 
-#include "json_writer.h"
+#include "number_text.h"
 
 namespace tcc::emit {
 
@@ -16,29 +18,6 @@ constexpr const char* kPalette[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759",
                                     "#76b7b2", "#edc948", "#b07aa1", "#9c755f"};
 
 std::string Px(double v) { return FormatFixed(std::round(v * 100) / 100 + 0.0, 2); }
-
-std::string Xml(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string Sec(double s) { return std::isfinite(s) ? FormatDouble(Tidy(s)) + " s" : "unbounded"; }
 
@@ -89,11 +68,11 @@ std::string GanttSvg(const model::Schedule& s) {
     const char* color = kPalette[agent_index(t.agent) % std::size(kPalette)];
     double y = kTop + kRowHeight * static_cast<double>(r);
     double late = std::isfinite(t.latest_end) ? t.latest_end : span;
-    o += "<g>\n<title>" + Xml(t.name) + " (" + Xml(t.agent) + "): start " + Sec(t.earliest_start) +
-         " to " + Sec(t.latest_start) + ", end " + Sec(t.earliest_end) + " to " +
-         Sec(t.latest_end) + "</title>\n";
+    o += "<g>\n<title>" + XmlEscape(t.name) + " (" + XmlEscape(t.agent) + "): start " +
+         Sec(t.earliest_start) + " to " + Sec(t.latest_start) + ", end " + Sec(t.earliest_end) +
+         " to " + Sec(t.latest_end) + "</title>\n";
     o += "<text x=\"" + Px(kLabelWidth - 8) + "\" y=\"" + Px(y + kRowHeight * 0.65) +
-         "\" text-anchor=\"end\">" + Xml(t.name) + " (" + Xml(t.agent) + ")</text>\n";
+         "\" text-anchor=\"end\">" + XmlEscape(t.name) + " (" + XmlEscape(t.agent) + ")</text>\n";
     o += "<rect x=\"" + Px(x(t.earliest_start)) + "\" y=\"" + Px(y + 4) + "\" width=\"" +
          Px(std::max(0.0, x(late) - x(t.earliest_start))) + "\" height=\"" + Px(kRowHeight - 8) +
          "\" fill=\"" + color + "\" fill-opacity=\"0.25\"/>\n";
@@ -107,7 +86,8 @@ std::string GanttSvg(const model::Schedule& s) {
     o += "<rect x=\"" + Px(lx) + "\" y=\"" + Px(legend_y - 10) +
          "\" width=\"12\" height=\"12\" fill=\"" + color + "\"/>\n";
     std::string label = s.agents[a].name + " (" + s.agents[a].kind + ")";
-    o += "<text x=\"" + Px(lx + 16) + "\" y=\"" + Px(legend_y) + "\">" + Xml(label) + "</text>\n";
+    o += "<text x=\"" + Px(lx + 16) + "\" y=\"" + Px(legend_y) + "\">" + XmlEscape(label) +
+         "</text>\n";
     lx += 40 + 7.0 * static_cast<double>(label.size());
   }
   o += "</svg>\n";

@@ -132,7 +132,7 @@ std::string InferJson(const InferReport& r) {
     t["parameters"] = ParametersJson(r, task, inst);
   }
   if (!r.program) j["resolved"] = false;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string InferText(const InferReport& r) {

@@ -1,9 +1,8 @@
 #include "number_text.h"
 
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+
+#include "tcc/support/number_format.h"
 
 namespace tcc::emit {
 
@@ -20,16 +19,8 @@ std::string_view Trim(std::string_view s) {
 bool ParseOne(std::string_view s, double* out) {
   s = Trim(s);
   if (s.empty() || s.size() > 64) return false;
-  std::string buf(s);
-  char* end = nullptr;
-  double v = std::strtod(buf.c_str(), &end);
-  if (end != buf.c_str() + buf.size() || !std::isfinite(v)) return false;
-  // strtod also reads hexadecimal and "infinity"; YAML numbers are decimal.
-  for (char c : buf) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
-          c == 'e' || c == 'E'))
-      return false;
-  }
+  double v;
+  if (!ParseDecimal(s, &v) || !std::isfinite(v)) return false;
   *out = v;
   return true;
 }
@@ -64,16 +55,10 @@ std::optional<NumberText> ParseNumberText(std::string_view text) {
   return out;
 }
 
-std::string ShortestDouble(double value) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, value);
-  return std::string(buf, r.ptr);
-}
-
-std::string FormatG9(double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", value);
-  return buf;
+double Tidy(double v) {
+  if (!std::isfinite(v)) return v;
+  double r = std::round(v * 1e9) / 1e9;
+  return r == 0 ? 0.0 : r;
 }
 
 }  // namespace tcc::emit

@@ -19,10 +19,8 @@ struct NumberText {
 /// anything else (names, operators, units).
 std::optional<NumberText> ParseNumberText(std::string_view text);
 
-/// The shortest text that reads back as exactly \p value ("0.1", "-90", "1e-06").
-std::string ShortestDouble(double value);
-
-/// C's "%.9g", the teachingPlugin exporter's number format.
-std::string FormatG9(double value);
+/// Rounds to 1e-9 (nanometres for lengths), so that differences like 0.0611 - 0.061 print
+/// as 0.0001; -0 becomes 0.
+double Tidy(double v);
 
 }  // namespace tcc::emit

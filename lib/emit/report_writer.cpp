@@ -3,6 +3,7 @@
 #include "tcc/emit/resolved_writer.h"
 #include "tcc/emit/svg_graph.h"
 #include "tcc/support/strings.h"
+#include "tcc/support/text_escape.h"
 
 namespace tcc::emit {
 
@@ -16,14 +17,12 @@ constexpr const char* kStyle =
     "text-align:left;font-size:.9em;vertical-align:top}th{background:#f4f4f4}"
     "pre{background:#f8f8f8;padding:1em;overflow-x:auto}.src{color:#666}.muted{color:#888}";
 
-std::string Esc(const std::string& s) { return HtmlEscape(s); }
-
 std::string Sequence(const ReportInput& in) {
   std::string s = "<h2 id=\"sequence\">Sequence</h2>\n<ol>\n";
   for (const model::TaskInstance& i : in.program->instances) {
-    s += "<li><b>" + Esc(i.path) + "</b>: " + Esc(i.skill);
+    s += "<li><b>" + XmlEscape(i.path) + "</b>: " + XmlEscape(i.skill);
     if (!i.selection_reason.empty())
-      s += " <span class=\"src\">(" + Esc(i.selection_reason) + ")</span>";
+      s += " <span class=\"src\">(" + XmlEscape(i.selection_reason) + ")</span>";
     s += "</li>\n";
   }
   return s + "</ol>\n";
@@ -33,13 +32,14 @@ std::string Schedule(const ReportInput& in) {
   std::string s = "<h2 id=\"schedule\">Schedule</h2>\n";
   if (!in.schedule_svg.empty()) return s + in.schedule_svg;
   return s + "<p class=\"muted\">" +
-         Esc(in.schedule_note.empty() ? "no schedule" : in.schedule_note) + "</p>\n";
+         XmlEscape(in.schedule_note.empty() ? "no schedule" : in.schedule_note) + "</p>\n";
 }
 
 std::string Parameters(const ReportInput& in) {
   std::string s = "<h2 id=\"parameters\">Parameters</h2>\n";
   for (const model::TaskInstance& i : in.program->instances) {
-    s += "<h3>" + Esc(i.path) + " <span class=\"muted\">(" + Esc(i.skill) + ")</span></h3>\n";
+    s += "<h3>" + XmlEscape(i.path) + " <span class=\"muted\">(" + XmlEscape(i.skill) +
+         ")</span></h3>\n";
     s += "<table><tr><th>parameter</th><th>value</th><th>unit</th><th>set</th><th>source</th></"
          "tr>\n";
     for (const model::ResolvedParam& p : i.params) {
@@ -47,9 +47,10 @@ std::string Parameters(const ReportInput& in) {
       std::string unit = p.unit.empty() && p.type.kind == model::ValueKind::kScalar
                              ? model::SiUnitSymbol(p.type.dim)
                              : p.unit;
-      s += "<tr><td>" + Esc(p.name) + "</td><td>" + Esc(ResolvedParamDisplay(p)) + "</td><td>" +
-           Esc(unit) + "</td><td>" + Esc(std::string(model::ParamSetName(p.set))) +
-           "</td><td class=\"src\">" + Esc(p.source) + "</td></tr>\n";
+      s += "<tr><td>" + XmlEscape(p.name) + "</td><td>" + XmlEscape(ResolvedParamDisplay(p)) +
+           "</td><td>" + XmlEscape(unit) + "</td><td>" +
+           XmlEscape(std::string(model::ParamSetName(p.set))) + "</td><td class=\"src\">" +
+           XmlEscape(p.source) + "</td></tr>\n";
     }
     s += "</table>\n";
     if (in.selections) {
@@ -59,8 +60,8 @@ std::string Parameters(const ReportInput& in) {
         std::vector<std::string> inputs;
         for (const auto& x : t.inputs)
           inputs.push_back(x.variable + " = " + FormatSignificant(x.value, 6) + " " + x.unit);
-        s += "<p class=\"src\">" + Esc(t.rulebase) + ": " + Esc(Join(inputs, ", ")) + "; " +
-             std::to_string(t.fired.size()) + " rules fired</p>\n";
+        s += "<p class=\"src\">" + XmlEscape(t.rulebase) + ": " + XmlEscape(Join(inputs, ", ")) +
+             "; " + std::to_string(t.fired.size()) + " rules fired</p>\n";
       }
     }
   }
@@ -122,20 +123,20 @@ std::string WriteReportHtml(const ReportInput& in) {
   const model::Project& p = *in.project;
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>tcc report: " +
-      Esc(p.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
-  s += "<h1>" + Esc(p.name) + "</h1>\n";
-  if (!p.description.empty()) s += "<p>" + Esc(p.description) + "</p>\n";
+      XmlEscape(p.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+  s += "<h1>" + XmlEscape(p.name) + "</h1>\n";
+  if (!p.description.empty()) s += "<p>" + XmlEscape(p.description) + "</p>\n";
   s += "<p class=\"src\">" + std::to_string(p.parts.size()) + " parts, " +
        std::to_string(p.tasks.size()) + " tasks, " + std::to_string(in.program->instances.size()) +
-       " task instances; controller profile " + Esc(in.profile) + "; sources " +
-       Esc(in.source_hash) + "</p>\n";
+       " task instances; controller profile " + XmlEscape(in.profile) + "; sources " +
+       XmlEscape(in.source_hash) + "</p>\n";
   s += "<p><a href=\"#sequence\">sequence</a> · <a href=\"#schedule\">schedule</a> · <a "
        "href=\"#parameters\">parameters</a> · "
        "<a href=\"#graphs\">graphs</a> · <a href=\"#diagnostics\">diagnostics</a></p>\n";
   s += Sequence(in) + Schedule(in) + Parameters(in) + Graphs(in);
   s += "<h2 id=\"diagnostics\">Diagnostics</h2>\n";
   s += in.diagnostics.empty() ? "<p class=\"muted\">none</p>\n"
-                              : "<pre>" + Esc(in.diagnostics) + "</pre>\n";
+                              : "<pre>" + XmlEscape(in.diagnostics) + "</pre>\n";
   return s + "</body>\n</html>\n";
 }
 

@@ -105,7 +105,7 @@ std::string WriteResolvedJson(const model::ResolvedProgram& program, const Resol
   }
   nlohmann::json doc = {{"instances", instances}, {"flow", flow}};
   if (!options.profile.empty()) doc["profile"] = options.profile;
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string WriteResolvedText(const model::ResolvedProgram& program, const ResolvedWriteOptions& options) {

@@ -2,9 +2,10 @@
 #include <cmath>
 
 #include "tcc/emit/schedule.h"
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
 
-#include "json_writer.h"
+#include "number_text.h"
 
 namespace tcc::emit {
 

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
-
-#include "json_string.h"
 
 namespace tcc::emit {
 
@@ -39,7 +38,7 @@ std::string TimesObject(const model::Stn& stn, const std::vector<int>& order,
   std::string s = "{";
   for (size_t k = 0; k < order.size(); ++k) {
     s += k ? ",\n    " : "\n    ";
-    s += JsonString(stn.events[order[k]].name) + ": " + JsonTime(times[order[k]]);
+    s += JsonQuote(stn.events[order[k]].name) + ": " + JsonTime(times[order[k]]);
   }
   return s + (order.empty() ? "}" : "\n  }");
 }
@@ -59,7 +58,7 @@ std::string CycleJson(const model::Stn& stn, const model::StnCycle& cycle) {
       events += ", ";
       constraints += ", ";
     }
-    events += JsonString(stn.events[e.from].name);
+    events += JsonQuote(stn.events[e.from].name);
     constraints += std::to_string(e.constraint);
   }
   return "{\n  \"consistent\": false,\n  \"negative_cycle\": [" + events +
@@ -131,15 +130,15 @@ std::string DispatchableJson(const model::Stn& stn, const model::DispatchableStn
   std::string s = "{\n  \"events\": [";
   for (size_t i = 0; i < stn.events.size(); ++i) {
     if (i) s += ", ";
-    s += JsonString(stn.events[i].name);
+    s += JsonQuote(stn.events[i].name);
   }
   s += "],\n  \"constraints\": [";
   std::vector<PairBounds> pairs = MergePairs(network);
   for (size_t i = 0; i < pairs.size(); ++i) {
     const PairBounds& p = pairs[i];
     s += (i ? ",\n    " : "\n    ");
-    s += "{\"from\": " + JsonString(stn.events[p.from].name) +
-         ", \"to\": " + JsonString(stn.events[p.to].name) + ", \"min\": " + JsonTime(p.min) +
+    s += "{\"from\": " + JsonQuote(stn.events[p.from].name) +
+         ", \"to\": " + JsonQuote(stn.events[p.to].name) + ", \"min\": " + JsonTime(p.min) +
          ", \"max\": " + JsonTime(p.max) + "}";
   }
   return s + (pairs.empty() ? "]\n}\n" : "\n  ]\n}\n");

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "tcc/support/strings.h"
+#include "tcc/support/text_escape.h"
 
 namespace tcc::emit {
 
@@ -55,29 +56,6 @@ std::vector<int> Layers(const SvgGraph& g) {
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
 std::string GraphSvg(const SvgGraph& g) {
   size_t n = g.nodes.size();
   std::vector<double> x(n), y(n);
@@ -126,7 +104,7 @@ std::string GraphSvg(const SvgGraph& g) {
          "/>\n";
     if (e < g.edge_labels.size() && !g.edge_labels[e].empty()) {
       s += "<text x=\"" + Num((x1 + x2) / 2 + 4) + "\" y=\"" + Num((y1 + y2) / 2) +
-           "\" fill=\"#333\">" + HtmlEscape(g.edge_labels[e]) + "</text>\n";
+           "\" fill=\"#333\">" + XmlEscape(g.edge_labels[e]) + "</text>\n";
     }
   }
   for (size_t v = 0; v < n; ++v) {
@@ -135,7 +113,7 @@ std::string GraphSvg(const SvgGraph& g) {
          "\" rx=\"5\" fill=\"#eef3fb\" stroke=\"#36c\"/>\n";
     std::string label = g.nodes[v].size() > 24 ? g.nodes[v].substr(0, 23) + "…" : g.nodes[v];
     s += "<text x=\"" + Num(x[v]) + "\" y=\"" + Num(y[v] + 4) + "\" text-anchor=\"middle\">" +
-         HtmlEscape(label) + "</text>\n";
+         XmlEscape(label) + "</text>\n";
   }
   s += "</svg>\n";
   return s;

@@ -3,9 +3,10 @@
 #include <utility>
 
 #include "tcc/emit/assembly_graphs.h"
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
 
-#include "json_writer.h"
+#include "number_text.h"
 
 namespace tcc::emit {
 

@@ -28,7 +28,7 @@ std::string Escape(std::string s) {
 }
 
 YamlNode Int(long v) { return YamlNode::Plain(std::to_string(v)); }
-YamlNode Double(double v) { return YamlNode::Plain(FormatG9(v)); }
+YamlNode Double(double v) { return YamlNode::Plain(FormatSignificant(v, 9)); }
 
 YamlNode Numbers(const std::vector<double>& v) {
   YamlNode seq = YamlNode::Sequence();

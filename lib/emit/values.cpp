@@ -9,7 +9,10 @@ namespace tcc::emit {
 
 double Clean(double x) {
   if (std::abs(x) < 1e-12) return 0;
-  return std::stod(FormatDouble(x));
+  // Rounded to the 15 digits every output shows, so that the JSON tree holds what is printed.
+  double rounded = x;
+  ParseDecimal(FormatDouble(x), &rounded);
+  return rounded;
 }
 
 nlohmann::json PoseJson(const model::Pose& pose) {

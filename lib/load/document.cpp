@@ -2,12 +2,13 @@
 
 #include <unordered_map>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include "json_tree.h"
 #include "tcc/support/strings.h"
+#include "tcc/support/utf8.h"
+
+#include "json_tree.h"
 
 namespace tcc::load {
 
@@ -188,74 +189,42 @@ std::optional<Node> ParseWithYamlCpp(const SourceManager& sources, FileId file,
   return out;
 }
 
-// nlohmann's SAX parser checks strict JSON syntax without building a DOM (and without
-// recursion), and reports the byte offset of the first error.
-class SyntaxOnly : public nlohmann::json_sax<nlohmann::json> {
- public:
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(string_t&) override { return true; }
-  bool end_object() override { return true; }
-  bool start_array(std::size_t) override { return true; }
-  bool end_array() override { return true; }
-  bool parse_error(std::size_t position, const std::string& last_token,
-                   const nlohmann::detail::exception& ex) override {
-    error_position = position;
-    token = last_token;
-    message = ex.what();
-    return false;
-  }
-  size_t error_position = 0;
-  std::string token, message;
-};
-
-// "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error while
-// parsing value - invalid literal; last read: 'NaN'" -> the part after the location.
-std::string CleanJsonMessage(const std::string& what) {
-  std::string s = what;
-  if (!s.empty() && s[0] == '[') {  // "[json.exception.x.nnn] " prefix
-    size_t close = s.find("] ");
-    if (close != std::string::npos) s = s.substr(close + 2);
-  }
-  if (s.rfind("parse error", 0) == 0) {  // "parse error at line 1, column 5: ..."
-    size_t pos = s.find(": ");
-    if (pos != std::string::npos) s = s.substr(pos + 2);
-  }
-  return s;
+// YAML 1.2 and JSON text is Unicode; tcc reads UTF-8 (with or without a byte order mark) and
+// says where it is not, once, here: every writer after load may then assume valid UTF-8.
+bool CheckUtf8(const SourceManager& sources, FileId file, DiagnosticEngine& diags) {
+  const std::string& text = sources.contents(file);
+  size_t bad = FirstInvalidUtf8(text);
+  if (bad == std::string::npos) return true;
+  SourceLoc loc;
+  loc.file = file;
+  loc.length = 1;
+  sources.OffsetToLineColumn(file, bad, &loc.line, &loc.column);
+  unsigned char c = static_cast<unsigned char>(text[bad]);
+  static const char* kHex = "0123456789ABCDEF";
+  std::string byte = std::string("0x") + kHex[c >> 4] + kHex[c & 15];
+  bool utf16 =
+      text.size() >= 2 && ((c == 0xFF && text[1] == '\xFE') || (c == 0xFE && text[1] == '\xFF'));
+  diags.Report(
+      DiagCode::kInvalidUtf8, loc,
+      utf16 ? "the file is UTF-16; tcc reads UTF-8 (convert it, e.g. iconv -f UTF-16 -t UTF-8)"
+            : "byte " + byte +
+                  " is not UTF-8; tcc reads UTF-8 text (was the file saved as Latin-1?)");
+  return false;
 }
 
 }  // namespace
 
 std::optional<Node> ParseYaml(const SourceManager& sources, FileId file, DiagnosticEngine& diags,
                               const DocumentLimits& limits) {
+  if (!CheckUtf8(sources, file, diags)) return std::nullopt;
   return ParseWithYamlCpp(sources, file, diags, limits, DiagCode::kYamlSyntax);
 }
 
 std::optional<Node> ParseJson(const SourceManager& sources, FileId file, DiagnosticEngine& diags,
                               const DocumentLimits& limits) {
-  const std::string& text = sources.contents(file);
-  SyntaxOnly sax;
-  bool ok = nlohmann::json::sax_parse(text, &sax, nlohmann::json::input_format_t::json, true);
-  if (!ok) {
-    SourceLoc loc;
-    loc.file = file;
-    // nlohmann's position is the 1-based index of the byte after the bad token.
-    size_t offset = sax.error_position > 0 ? sax.error_position - 1 : 0;
-    size_t token_length = sax.token.size();
-    if (token_length && offset + 1 >= token_length) offset = offset + 1 - token_length;
-    sources.OffsetToLineColumn(file, offset, &loc.line, &loc.column);
-    loc.length = static_cast<uint32_t>(std::max<size_t>(1, std::min<size_t>(token_length, 40)));
-    diags.Report(DiagCode::kJsonSyntax, loc, "JSON syntax error: " + CleanJsonMessage(sax.message));
-    return std::nullopt;
-  }
-  // The text is valid JSON now; build the located tree in one pass (yaml-cpp, which could read
-  // it as YAML flow syntax, is about 50 times slower: 1 MB took 0.6 s).
+  if (!CheckUtf8(sources, file, diags)) return std::nullopt;
+  // One pass checks the syntax and builds the located tree (yaml-cpp, which could read JSON as
+  // YAML flow syntax, is about 50 times slower: 1 MB took 0.6 s).
   return BuildJsonTree(sources, file, diags, limits);
 }
 

@@ -1,6 +1,9 @@
-// One-pass recursive-descent construction of located trees from validated JSON text.
+// One-pass recursive-descent JSON reader: checks RFC 8259 syntax and builds the located tree
+// in the same pass (numbers kept as written), with a message that says what was expected.
 #include "json_tree.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string_view>
 #include <unordered_map>
 
@@ -32,13 +35,19 @@ class JsonTreeBuilder {
     std::string path;
     SkipSpace();
     if (!Value(&root, &path, 0)) return std::nullopt;
+    SkipSpace();
+    if (pos_ < text_.size()) {
+      Fail(pos_, 1, "unexpected " + Describe(pos_) + " after the document's value");
+      return std::nullopt;
+    }
     return root;
   }
 
  private:
   bool Value(Node* out, std::string* path, int depth) {
     if (!CountNode(*path)) return false;
-    if (pos_ >= text_.size()) return Malformed();
+    if (pos_ >= text_.size())
+      return Fail(pos_, 1, "unexpected end of the document; expected a value");
     out->loc = Loc(pos_, *path, 1);
     char c = text_[pos_];
     if (c == '{' || c == '[') {
@@ -58,16 +67,76 @@ class JsonTreeBuilder {
       return true;
     }
     size_t start = pos_;
-    while (pos_ < text_.size() && (IsNumberChar(text_[pos_]) || IsLetter(text_[pos_]))) ++pos_;
+    bool number = c == '-' || (c >= '0' && c <= '9');
+    if (number) {
+      if (!Number()) return false;
+    } else {
+      while (pos_ < text_.size() && IsWordChar(text_[pos_])) ++pos_;
+    }
     std::string_view token(text_.data() + start, pos_ - start);
-    if (token.empty()) return Malformed();
+    if (token.empty())
+      return Fail(start, 1, "unexpected " + Describe(start) + "; expected a value");
     if (token == "null") {
-      out->kind = Node::Kind::kNull;
+      out->kind = Node::Kind::kNull;  // length 1, as the YAML reader gives nulls
       return true;
+    }
+    out->loc.length = static_cast<uint32_t>(token.size());
+    if (!number && token != "true" && token != "false") {
+      std::string shown = Quote(token.substr(0, 40));
+      if (token == "NaN" || token == "Infinity" || token == "nan" || token == "inf") {
+        return Fail(start, token.size(),
+                    shown + " is not a JSON value: JSON has no NaN or infinity (write null)");
+      }
+      return Fail(start, token.size(),
+                  "unexpected " + shown +
+                      "; expected a value (JSON's literals are true, false "
+                      "and null, in lower case; strings are in double quotes)");
     }
     out->kind = Node::Kind::kScalar;
     out->scalar = std::string(token);
-    out->loc.length = static_cast<uint32_t>(token.size());
+    return true;
+  }
+
+  // RFC 8259 section 6: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, kept as written.
+  bool Number() {
+    size_t start = pos_;
+    auto digits = [&] {
+      size_t from = pos_;
+      while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') ++pos_;
+      return pos_ > from;
+    };
+    auto bad = [&](const char* why) {
+      while (pos_ < text_.size() && (IsWordChar(text_[pos_]) || text_[pos_] == '.' ||
+                                     text_[pos_] == '+' || text_[pos_] == '-'))
+        ++pos_;
+      std::string_view token(text_.data() + start, pos_ - start);
+      return Fail(start, token.size(), "invalid number " + Quote(token.substr(0, 40)) + ": " + why);
+    };
+    if (Peek() == '-') ++pos_;
+    if (Peek() == '0') {
+      ++pos_;
+      if (Peek() >= '0' && Peek() <= '9') return bad("JSON numbers have no leading zeros");
+    } else if (!digits()) {
+      return bad("expected a digit");
+    }
+    if (Peek() == '.') {
+      ++pos_;
+      if (!digits()) return bad("expected a digit after '.'");
+    }
+    if (Peek() == 'e' || Peek() == 'E') {
+      ++pos_;
+      if (Peek() == '+' || Peek() == '-') ++pos_;
+      if (!digits()) return bad("expected a digit in the exponent");
+    }
+    if (IsWordChar(Peek()) || Peek() == '.') return bad("unexpected text in a number");
+    // Only an exponent or more than 308 digits can overflow a double; check just those.
+    std::string_view token(text_.data() + start, pos_ - start);
+    double value = 0;
+    if ((token.find_first_of("eE") != std::string_view::npos || token.size() > 308) &&
+        (!ParseDecimal(token, &value) || !std::isfinite(value))) {
+      return Fail(start, token.size(),
+                  "the number " + Quote(token.substr(0, 40)) + " is too large for a double");
+    }
     return true;
   }
 
@@ -83,7 +152,11 @@ class JsonTreeBuilder {
     std::unordered_map<std::string, size_t> seen;
     size_t path_size = path->size();
     while (true) {
-      if (Peek() != '"') return Malformed();
+      if (Peek() != '"') {
+        return Fail(pos_, 1,
+                    "expected a key in double quotes, not " + Describe(pos_) +
+                        (Peek() == '}' ? " (JSON has no trailing comma)" : ""));
+      }
       Node key;
       size_t key_start = pos_;
       key.kind = Node::Kind::kScalar;
@@ -94,7 +167,7 @@ class JsonTreeBuilder {
       if (!CountNode(*path)) return false;
       key.loc = Loc(key_start, *path, static_cast<uint32_t>(pos_ - key_start));
       SkipSpace();
-      if (Peek() != ':') return Malformed();
+      if (Peek() != ':') return Fail(pos_, 1, "expected ':' after the key, not " + Describe(pos_));
       ++pos_;
       SkipSpace();
       Node value;
@@ -115,7 +188,9 @@ class JsonTreeBuilder {
         SkipSpace();
         continue;
       }
-      if (Peek() != '}') return Malformed();
+      if (Peek() != '}') {
+        return Fail(pos_, 1, "expected ',' or '}' after a member, not " + Describe(pos_));
+      }
       ++pos_;
       return true;
     }
@@ -152,6 +227,8 @@ class JsonTreeBuilder {
     }
     size_t path_size = path->size();
     while (true) {
+      if (Peek() == ']')
+        return Fail(pos_, 1, "expected a value after ',' (JSON has no trailing comma)");
       path->push_back('/');
       *path += std::to_string(out->items.size());
       if (!Value(&out->items.emplace_back(), path, depth + 1)) return false;
@@ -162,7 +239,9 @@ class JsonTreeBuilder {
         SkipSpace();
         continue;
       }
-      if (Peek() != ']') return Malformed();
+      if (Peek() != ']') {
+        return Fail(pos_, 1, "expected ',' or ']' after an element, not " + Describe(pos_));
+      }
       ++pos_;
       return true;
     }
@@ -179,19 +258,35 @@ class JsonTreeBuilder {
 
   // Reads a string token at pos_ (the opening quote) and decodes its escapes to UTF-8.
   bool String(std::string* out) {
-    ++pos_;
+    size_t start = pos_++;
     while (pos_ < text_.size()) {
       size_t run = pos_;
-      while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\\') ++pos_;
+      while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\\' &&
+             static_cast<unsigned char>(text_[pos_]) >= 0x20)
+        ++pos_;
       out->append(text_, run, pos_ - run);
       if (pos_ >= text_.size()) break;
       if (text_[pos_] == '"') {
         ++pos_;
         return true;
       }
-      if (!Escape(out)) return Malformed();
+      if (text_[pos_] != '\\') {
+        return Fail(
+            pos_, 1,
+            text_[pos_] == '\n'
+                ? "the string does not end on its line (a '\"' is missing)"
+                : "a control character in a string must be written as an escape (\\t, \\u0001)");
+      }
+      size_t escape = pos_;
+      if (!Escape(out)) {
+        std::string_view shown = std::string_view(text_).substr(escape, 2);
+        return Fail(
+            escape, 2,
+            "invalid escape " + Quote(shown) +
+                "; JSON's are \\\" \\\\ \\/ \\b \\f \\n \\r \\t and \\uXXXX (4 hex digits)");
+      }
     }
-    return Malformed();
+    return Fail(start, 1, "the string starting here does not end (a '\"' is missing)");
   }
 
   bool Escape(std::string* out) {
@@ -236,6 +331,8 @@ class JsonTreeBuilder {
       pos_ += 2;
       if (!Hex4(&low) || low < 0xDC00 || low > 0xDFFF) return false;
       cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+    } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
+      return false;  // a low surrogate alone is no character
     }
     AppendUtf8(cp, out);
     return true;
@@ -286,10 +383,18 @@ class JsonTreeBuilder {
     }
   }
 
-  static bool IsNumberChar(char c) {
-    return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'E';
+  static bool IsWordChar(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
   }
-  static bool IsLetter(char c) { return c >= 'a' && c <= 'z'; }  // true, false, null, 1e5
+
+  // "']'", "end of the document", "'€'": the character at \p offset, for messages.
+  std::string Describe(size_t offset) const {
+    if (offset >= text_.size()) return "the end of the document";
+    unsigned char c = static_cast<unsigned char>(text_[offset]);
+    if (c < 0x20) return "a control character";
+    size_t n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;  // the text is valid UTF-8
+    return Quote(std::string_view(text_).substr(offset, n));
+  }
   char Peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
 
   void SkipSpace() {
@@ -309,10 +414,11 @@ class JsonTreeBuilder {
     return loc;
   }
 
-  // Only reachable if the validating parser and this one disagree; never crash, say so.
-  bool Malformed() {
-    diags_.Report(DiagCode::kJsonSyntax, Loc(pos_, "", 1),
-                  "JSON syntax error: unexpected character");
+  bool Fail(size_t offset, size_t length, const std::string& message) {
+    SourceLoc loc = Loc(std::min(offset, text_.size()), "",
+                        static_cast<uint32_t>(std::clamp<size_t>(length, 1, 40)));
+    loc.path.clear();
+    diags_.Report(DiagCode::kJsonSyntax, loc, "JSON syntax error: " + message);
     return false;
   }
 

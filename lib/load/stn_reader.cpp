@@ -4,6 +4,7 @@
 #include "tcc/load/document.h"
 #include "tcc/load/stn.h"
 #include "tcc/support/file_system.h"
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
 
 namespace tcc::load {
@@ -145,7 +146,7 @@ class StnReader {
       if (!close.empty()) message += "; did you mean " + Quote(close) + "?";
     }
     Diagnostic& d = diags_.Report(DiagCode::kStnUnknownEvent, n->loc, message);
-    if (!close.empty()) d.fix = FixHint{n->loc, JsonQuoted(close)};
+    if (!close.empty()) d.fix = FixHint{n->loc, JsonQuote(close)};
     return -1;
   }
 
@@ -170,17 +171,7 @@ class StnReader {
     std::string close = ClosestMatch(key.scalar, known);
     if (!close.empty()) message += "; did you mean " + Quote(close) + "?";
     Diagnostic& d = diags_.Report(DiagCode::kUnknownKey, key.loc, message);
-    if (!close.empty()) d.fix = FixHint{key.loc, JsonQuoted(close)};
-  }
-
-  // The replacement text for a fix-it: the name as a JSON string.
-  static std::string JsonQuoted(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-      if (c == '"' || c == '\\') out += '\\';
-      out += c;
-    }
-    return out + "\"";
+    if (!close.empty()) d.fix = FixHint{key.loc, JsonQuote(close)};
   }
 
   DiagnosticEngine& diags_;

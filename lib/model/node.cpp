@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "tcc/support/number_format.h"
+
 namespace tcc::model {
 
 const Node* Node::Find(std::string_view key) const {
@@ -69,20 +71,7 @@ bool ScalarToDouble(const Node& n, double* value) {
     *value = std::nan("");
     return true;
   }
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  // Only decimal JSON-like numbers; from_chars would also take "inf" and hex forms.
-  for (char c : s) {
-    if (!((c >= '0' && c <= '9') || c == '-' || c == '.' || c == 'e' || c == 'E' || c == '+')) {
-      return false;
-    }
-  }
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *value);
-  if (ec == std::errc::result_out_of_range) {
-    *value = s[0] == '-' ? -HUGE_VAL : HUGE_VAL;
-    return p == s.data() + s.size();
-  }
-  return ec == std::errc() && p == s.data() + s.size();
+  return ParseDecimal(s, value);
 }
 
 }  // namespace tcc::model

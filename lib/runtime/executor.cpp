@@ -125,9 +125,9 @@ void Executor::EmitEnd(const RunResult& r) {
   std::map<std::string, std::string> robot;
   robot["moving"] = s.moving ? "true" : "false";
   robot["force_mode"] = s.force_mode ? "true" : "false";
-  robot["gripper"] = JsonString(s.gripper);
-  robot["holding"] = JsonString(s.holding);
-  robot["tool"] = JsonString(s.tool);
+  robot["gripper"] = JsonQuote(s.gripper);
+  robot["holding"] = JsonQuote(s.holding);
+  robot["tool"] = JsonQuote(s.tool);
   robot["tcp"] = JsonNumbers(PoseNumbers(s.tcp));
   e.json["robot"] = JsonObject(robot);
   std::map<std::string, std::string> parts;

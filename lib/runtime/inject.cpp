@@ -58,9 +58,9 @@ std::string ParseInjection(std::string_view text, Injection* out) {
   if (plus != std::string::npos) {
     std::string delay = rest.substr(plus + 1);
     if (!delay.empty() && delay.back() == 's') delay.pop_back();
-    char* end = nullptr;
-    double d = std::strtod(delay.c_str(), &end);
-    if (delay.empty() || *end != '\0' || !(d >= 0) || d > 1e6) return "bad delay " + Quote(rest.substr(plus + 1)) + " (seconds)";
+    double d = 0;
+    if (!ParseDecimal(delay, &d) || !(d >= 0) || d > 1e6)
+      return "bad delay " + Quote(rest.substr(plus + 1)) + " (seconds)";
     out->delay = d;
   }
   out->text = std::string(text);

@@ -2,32 +2,10 @@
 
 #include <cmath>
 
+#include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
 
 namespace tcc::runtime {
-
-std::string JsonString(std::string_view s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    unsigned char c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (c < 0x20) {
-      static const char* kHex = "0123456789abcdef";
-      out += "\\u00";
-      out += kHex[c >> 4];
-      out += kHex[c & 15];
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-std::string JsonNumber(double d) { return std::isfinite(d) ? FormatDouble(d) : "null"; }
 
 std::string JsonNumbers(const std::vector<double>& v) {
   std::string out = "[";
@@ -59,7 +37,8 @@ std::string ValueJson(const model::Value& v) {
       return "{\"position\":" + JsonNumbers({p.position.x(), p.position.y(), p.position.z()}) +
              ",\"quaternion\":" + JsonNumbers({p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) + "}";
     }
-    case ValueKind::kString: return JsonString(v.str);
+    case ValueKind::kString:
+      return JsonQuote(v.str);
   }
   return "null";
 }
@@ -70,7 +49,7 @@ std::string JsonObject(const std::map<std::string, std::string>& members) {
   for (const auto& [k, v] : members) {
     if (!first) out += ",";
     first = false;
-    out += JsonString(k) + ":" + v;
+    out += JsonQuote(k) + ":" + v;
   }
   return out + "}";
 }

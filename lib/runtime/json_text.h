@@ -1,5 +1,5 @@
-// Writing JSON text by hand: escaped strings, tcc::FormatDouble numbers, values of the
-// expression language. (Sorted keys are the caller's job: std::map gives them.)
+// Writing JSON text by hand: values of the expression language (strings and numbers as
+// tcc/support/json_out.h writes them). (Sorted keys are the caller's job: std::map gives them.)
 #pragma once
 
 #include <map>
@@ -8,12 +8,10 @@
 #include <vector>
 
 #include "tcc/model/value.h"
+#include "tcc/support/json_out.h"  // JsonQuote, JsonNumber
 
 namespace tcc::runtime {
 
-std::string JsonString(std::string_view s);
-/// FormatDouble, or null for NaN and infinities (JSON has neither).
-std::string JsonNumber(double d);
 std::string JsonNumbers(const std::vector<double>& v);
 /// scalar -> number, vec3 -> [x, y, z], pose -> {"position", "quaternion"}, ...
 std::string ValueJson(const model::Value& v);

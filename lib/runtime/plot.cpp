@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "json_text.h"
 #include "tcc/support/strings.h"
+#include "tcc/support/text_escape.h"
+
+#include "json_text.h"
 
 namespace tcc::runtime {
 
@@ -17,18 +19,6 @@ constexpr const char* kColors[6] = {"#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", 
 constexpr const char* kNames[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
 
 std::string F(double x) { return FormatFixed(x, 2); }
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 // A step of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
 double NiceStep(double span, int count) {
@@ -80,7 +70,7 @@ std::string RenderForcePlot(const std::vector<Event>& events, const PlotOptions&
          "\" viewBox=\"0 0 " + F(kWidth) + " " + F(height) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"" + F(kLeft) + "\" y=\"20\" font-size=\"14\">" +
-         Escape(o.title.empty() ? "Measured forces and torques" : o.title) + "</text>\n";
+         XmlEscape(o.title.empty() ? "Measured forces and torques" : o.title) + "</text>\n";
   for (int panel = 0; panel < 2; ++panel) {
     const double top = kTop + panel * (kPanel + kGap);
     double lo = 0, hi = 0;
@@ -108,8 +98,8 @@ std::string RenderForcePlot(const std::vector<Event>& events, const PlotOptions&
       svg += "<line x1=\"" + F(x(t)) + "\" x2=\"" + F(x(t)) + "\" y1=\"" + F(top) + "\" y2=\"" + F(top + kPanel) +
              "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
       if (panel == 0) {
-        svg += "<text transform=\"translate(" + F(x(t) + 3) + " " + F(top + 4) + ") rotate(90)\" fill=\"#666\" font-size=\"9\">" +
-               Escape(name) + "</text>\n";
+        svg += "<text transform=\"translate(" + F(x(t) + 3) + " " + F(top + 4) +
+               ") rotate(90)\" fill=\"#666\" font-size=\"9\">" + XmlEscape(name) + "</text>\n";
       }
     }
     // Min/max per pixel column keeps peaks (contact, dither) in long runs.

@@ -37,7 +37,8 @@ std::string YamlValue(const model::Value& v, const std::string& unit_hint) {
              WithUnit(p.position.z(), "m") + "], quaternion: [" + FormatDouble(p.rotation.x()) + ", " +
              FormatDouble(p.rotation.y()) + ", " + FormatDouble(p.rotation.z()) + ", " + FormatDouble(p.rotation.w()) + "]}";
     }
-    case ValueKind::kString: return JsonString(v.str);
+    case ValueKind::kString:
+      return JsonQuote(v.str);
   }
   return "null";
 }

@@ -16,9 +16,9 @@ std::string Event::Get(const std::string& key) const {
 
 std::string EventToJson(const Event& e) {
   std::map<std::string, std::string> m;
-  m["ev"] = JsonString(e.kind);
+  m["ev"] = JsonQuote(e.kind);
   m["t"] = JsonNumber(e.t);
-  for (const auto& [k, v] : e.text) m[k] = JsonString(v);
+  for (const auto& [k, v] : e.text) m[k] = JsonQuote(v);
   for (const auto& [k, v] : e.number) m[k] = JsonNumber(v);
   for (const auto& [k, v] : e.flag) m[k] = v ? "true" : "false";
   for (const auto& [k, v] : e.vector) m[k] = v.empty() ? "null" : JsonNumbers(v);
@@ -65,7 +65,7 @@ TraceReadResult ReadTrace(std::string_view text) {
         for (const auto& x : v) xs.push_back(x.get<double>());
         e.vector[k] = xs;
       } else {
-        e.json[k] = v.dump();
+        e.json[k] = v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
       }
     }
     out.events.push_back(std::move(e));
@@ -83,8 +83,9 @@ std::string Indent(const std::string& path) {
 }  // namespace
 
 std::string FormatEvent(const Event& e, bool samples) {
-  char time[32];
-  std::snprintf(time, sizeof time, "%9.3f  ", e.t);
+  std::string time = FormatFixed(e.t, 3);
+  if (time.size() < 9) time.insert(0, 9 - time.size(), ' ');  // as printf's "%9.3f"
+  time += "  ";
   const std::string path = e.Get("path");
   const std::string& k = e.kind;
   std::string body;

@@ -9,7 +9,11 @@ tcc_add_library(support
     render_text.cpp
     sha256.cpp
     source_manager.cpp
+    json_out.cpp
+    number_format.cpp
     strings.cpp
+    text_escape.cpp
+    utf8.cpp
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # spec/ compiled into the binary: the schemas and the standard library.

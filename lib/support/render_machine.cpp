@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tcc/support/diagnostic_render.h"
+#include "tcc/support/utf8.h"
 
 namespace tcc {
 
@@ -23,6 +24,12 @@ json LocationJson(const SourceLoc& loc, const SourceManager& sources) {
   if (loc.length) j["length"] = loc.length;
   if (!loc.path.empty()) j["path"] = loc.path;
   return j;
+}
+
+// Load lets no invalid UTF-8 through, but a message may quote a command-line argument:
+// replace such bytes with U+FFFD rather than throw (nlohmann's default) and abort.
+std::string Dump(const json& doc) {
+  return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string_view SarifLevel(Severity s) {
@@ -60,19 +67,23 @@ std::string SarifUri(const std::string& path, const std::string& working_directo
   return out;
 }
 
+// A region in code points, as the run's columnKind says (loc's columns count bytes).
+json SarifRegion(const SourceLoc& loc, uint32_t length, const SourceManager& sources) {
+  json region = {{"startLine", loc.line}};
+  if (loc.column) {
+    std::string_view line = sources.LineText(loc.file, loc.line);
+    region["startColumn"] = CodePointColumn(line, loc.column);
+    region["endColumn"] = CodePointColumn(line, loc.column + length);
+  }
+  return region;
+}
+
 json SarifPhysicalLocation(const SourceLoc& loc, const SourceManager& sources,
                            const SarifOptions& options) {
   json phys;
   phys["artifactLocation"] = {{"uri", SarifUri(sources.path(loc.file), options.working_directory)},
                               {"uriBaseId", "%SRCROOT%"}};
-  if (loc.line) {
-    json region = {{"startLine", loc.line}};
-    if (loc.column) {
-      region["startColumn"] = loc.column;
-      region["endColumn"] = loc.column + (loc.length ? loc.length : 1);
-    }
-    phys["region"] = region;
-  }
+  if (loc.line) phys["region"] = SarifRegion(loc, loc.length ? loc.length : 1, sources);
   return phys;
 }
 
@@ -130,7 +141,7 @@ std::string RenderJson(const std::vector<Diagnostic>& diags, const SourceManager
     list.push_back(j);
   }
   json doc = {{"diagnostics", list}, {"errors", errors}, {"warnings", warnings}};
-  return doc.dump(2) + "\n";
+  return Dump(doc);
 }
 
 std::string RenderSarif(const std::vector<Diagnostic>& diags, const SourceManager& sources,
@@ -168,9 +179,7 @@ std::string RenderSarif(const std::vector<Diagnostic>& diags, const SourceManage
     }
     if (!related.empty()) r["relatedLocations"] = related;
     if (d.fix && d.fix->loc.has_position() && d.fix->loc.column) {
-      json region = {{"startLine", d.fix->loc.line},
-                     {"startColumn", d.fix->loc.column},
-                     {"endColumn", d.fix->loc.column + d.fix->loc.length}};
+      json region = SarifRegion(d.fix->loc, d.fix->loc.length, sources);
       json replacement = {{"deletedRegion", region},
                           {"insertedContent", {{"text", d.fix->replacement}}}};
       json change = {{"artifactLocation",
@@ -192,7 +201,7 @@ std::string RenderSarif(const std::vector<Diagnostic>& diags, const SourceManage
   json log = {{"$schema", "https://json.schemastore.org/sarif-2.1.0.json"},
               {"version", "2.1.0"},
               {"runs", json::array({run})}};
-  return log.dump(2) + "\n";
+  return Dump(log);
 }
 
 std::string RenderGithub(const std::vector<Diagnostic>& diags, const SourceManager& sources) {

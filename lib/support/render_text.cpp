@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "tcc/support/diagnostic_render.h"
+#include "tcc/support/utf8.h"
 
 namespace tcc {
 
@@ -101,7 +102,8 @@ class Printer {
 
     char gutter[32];
     std::snprintf(gutter, sizeof gutter, "%5u | ", loc.line);
-    out_ += gutter + prefix + std::string(line) + suffix + '\n';
+    // An invalid byte (TCC0113 points at one) is shown as '?': stderr stays UTF-8.
+    out_ += gutter + prefix + ReplaceInvalidUtf8(line, '?') + suffix + '\n';
     std::string pad = "      | " + std::string(prefix.size(), ' ');
     // The caret line copies tabs and skips UTF-8 continuation bytes so that it lines up.
     for (size_t i = 0; i < column; ++i) {

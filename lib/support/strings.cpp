@@ -1,9 +1,6 @@
 #include "tcc/support/strings.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstdio>
 
 namespace tcc {
 
@@ -42,25 +39,6 @@ std::string ClosestMatch(std::string_view word, const std::vector<std::string>& 
   return best_distance <= limit ? best : "";
 }
 
-std::string FormatDouble(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  if (value == 0) return "0";  // also folds -0 so that outputs do not flicker
-  // 15 significant digits: every decimal a user writes comes back as written, and float
-  // noise from arithmetic (0.05 + 0.01 = 0.060000000000000005) does not show.
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.15g", value);
-  return buf;
-}
-
-std::string FormatFixed(double value, int decimals) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
-
 std::string Join(const std::vector<std::string>& parts, std::string_view sep) {
   std::string out;
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -74,13 +52,6 @@ std::string WithArticle(std::string_view noun) {
   bool vowel =
       !noun.empty() && std::string_view("aeiouAEIOU").find(noun[0]) != std::string_view::npos;
   return std::string(vowel ? "an " : "a ") + std::string(noun);
-}
-
-std::string FormatSignificant(double value, int digits) {
-  if (!std::isfinite(value)) return FormatDouble(value);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
-  return buf;
 }
 
 bool IsIdentifier(std::string_view s) {

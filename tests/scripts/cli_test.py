@@ -94,6 +94,29 @@ def main():
         p = run(tcc, "check", "e.yaml", "missing.yaml", cwd=d)
         expect("an unreadable input among others exits 2", p.returncode == 2, p.stderr)
 
+    # With --format json or sarif, stdout is that one document (code scanning parses it).
+    with tempfile.TemporaryDirectory() as d:
+        for fmt in ("json", "sarif"):
+            p = run(tcc, "compile", "--format", fmt, "-o", os.path.join(d, "out-" + fmt), "--emit", "bundle", comp)
+            try:
+                doc = json.loads(p.stdout)
+            except ValueError:
+                doc = None
+            expect(f"compile --format {fmt}: stdout is the document alone", p.returncode == 0 and doc is not None
+                   and "wrote" in p.stderr and os.path.exists(os.path.join(d, "out-" + fmt, "bundle.json")),
+                   p.stdout + p.stderr)
+        engine = os.path.join(a.root, "spec/std/rulebases")
+        rulebase = os.path.join(engine, "peg_in_hole.fll")
+        if os.path.exists(rulebase):
+            p = run(tcc, "fuzzy", "export", "--format", "json", rulebase)
+            expect("fuzzy export --format json without -o is a usage error", p.returncode == 2 and p.stdout == ""
+                   and "-o FILE" in p.stderr, p.stdout + p.stderr)
+            out = os.path.join(d, "x.fll")
+            p = run(tcc, "fuzzy", "export", "--format", "json", "-o", out, rulebase)
+            doc = json.loads(p.stdout) if p.returncode == 0 else None
+            expect("fuzzy export --format json -o: the document on stdout, the FLL in the file",
+                   doc is not None and doc["errors"] == 0 and os.path.getsize(out) > 0, p.stdout + p.stderr)
+
     print(f"{len(FAILURES)} failure(s)")
     return 1 if FAILURES else 0
 

@@ -42,10 +42,13 @@ int RunCompileCommand(const CompileCommandOptions& o) {
   pipeline::CompileResult r = pipeline::RunCompile(o.file, options, sources, diags);
   int code = EmitDiagnostics(o.diag, diags, sources);
   if (code == kExitOk && !r.stopped && !o.diag.quiet) {
-    std::cout << "wrote " << r.written.size() << " file(s) to " << o.output << "/:\n";
+    // With --format json or sarif, stdout is that document alone; the list goes to stderr.
+    bool document = o.diag.format == "json" || o.diag.format == "sarif";
+    std::ostream& out = document ? std::cerr : std::cout;
+    out << "wrote " << r.written.size() << " file(s) to " << o.output << "/:\n";
     for (const std::string& w : r.written) {
       if (w.rfind("meshes/", 0) == 0) continue;
-      std::cout << "  " << w << "\n";
+      out << "  " << w << "\n";
     }
   }
   return code;

@@ -37,7 +37,16 @@ int Deliver(const std::optional<std::string>& text, const FuzzyCommandOptions& o
   return kExitOk;
 }
 
+// With --format json or sarif the diagnostics are stdout's one document: the output needs -o.
+bool OutputFits(const FuzzyCommandOptions& o) {
+  if (!o.output.empty() || (o.diag.format != "json" && o.diag.format != "sarif")) return true;
+  std::cerr << "tcc: error: --format " << o.diag.format
+            << " writes the diagnostics to stdout; give -o FILE for the output\n";
+  return false;
+}
+
 int RunEval(const FuzzyCommandOptions& o) {
+  if (!OutputFits(o)) return kExitUsage;
   if (o.eval.data.empty() == (o.eval.grid == 0)) {
     std::cerr << "tcc: error: fuzzy eval needs exactly one of --data FILE.fld and --grid N\n";
     return kExitUsage;
@@ -50,6 +59,7 @@ int RunEval(const FuzzyCommandOptions& o) {
 }
 
 int RunExport(const FuzzyCommandOptions& o) {
+  if (!OutputFits(o)) return kExitUsage;
   DiagnosticEngine diags;
   if (!ConfigureEngine(o.diag, diags)) return kExitUsage;
   SourceManager sources;

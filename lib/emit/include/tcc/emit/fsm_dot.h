@@ -17,7 +17,4 @@ std::string WorkflowDot(const std::string& name, const model::FlatWorkflow& work
 /// with their events and calls.
 std::string SkillDot(const model::Skill& skill);
 
-/// A DOT string literal.
-std::string DotQuote(const std::string& s);
-
 }  // namespace tcc::emit

@@ -19,7 +19,4 @@ struct SvgGraph {
 /// is its longest path from a source over the edges that do not close a cycle.
 std::string GraphSvg(const SvgGraph& graph);
 
-/// Escapes &, <, >, " for HTML and SVG text.
-std::string HtmlEscape(const std::string& s);
-
 }  // namespace tcc::emit

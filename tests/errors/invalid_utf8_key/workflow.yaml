@@ -1,0 +1,4 @@
+tcc: 1
+name: case
+parts:
+  blÿck: {cad: block.json}
