@@ -1,8 +1,9 @@
 tcc_add_library(load
   SOURCES anchor_reader.cpp arbench.cpp document.cpp fuzzy_fis.cpp fuzzy_fis_rules.cpp fuzzy_fld.cpp fuzzy_fll.cpp
           fuzzy_formula_parser.cpp fuzzy_parse.cpp fuzzy_rule_parser.cpp fuzzy_yaml.cpp json_tree.cpp
-          mesh.cpp project_loader.cpp readers.cpp skill_reader.cpp teaching_masters.cpp teaching_parts.cpp
+          mesh.cpp readers.cpp skill_reader.cpp teaching_masters.cpp teaching_parts.cpp
           schedule_reader.cpp teaching_reader.cpp teaching_states.cpp workflow_reader.cpp
           dispatch_reader.cpp fuzzy_files.cpp input_file.cpp stn_reader.cpp
+          project_files.cpp part_reader.cpp part_masters.cpp task_reader.cpp cell_reader.cpp references.cpp
   PUBLIC_DEPS tcc::model
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)

@@ -8,6 +8,7 @@
 #include "tcc/load/world.h"
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
 #include "readers.h"
 
 namespace tcc::load {
@@ -17,19 +18,10 @@ using model::Ontology;
 
 namespace {
 
-bool CheckName(const Node& key, std::string_view what, DiagnosticEngine& diags) {
-  if (IsIdentifier(key.scalar)) return true;
-  diags.Report(
-      DiagCode::kInvalidName, key.loc,
-      std::string(what) + " name " + Quote(key.scalar) +
-          " is not an identifier (letters, digits, '_' and '-', not starting with a digit)");
-  return false;
-}
-
 // Adds one node (and, recursively, its children); false when the name is unusable.
 void AddOntologyNode(const Node& key, const Node* children, int parent, Ontology& ontology,
                      DiagnosticEngine& diags, int depth) {
-  if (!CheckName(key, "part type", diags)) return;
+  if (!CheckIdentifier(key, "part type", diags)) return;
   int existing = ontology.Find(key.scalar);
   if (existing >= 0) {
     Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc,
@@ -67,7 +59,7 @@ void AddOntologyNode(const Node& key, const Node* children, int parent, Ontology
 bool ReadRegion(const Node& node, Location::Kind kind, Location* out, DiagnosticEngine& diags) {
   bool area = kind == Location::Kind::kArea;
   std::string what = area ? "area" : "volume";
-  MapReader map(node, what, {"center", "size", "clearance"}, diags);
+  MapReader map(node, what, kRegionKeys, diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
   const Node* center = map.Required("center");
@@ -121,7 +113,7 @@ bool ReadLocation(const Node& node, const std::string& what, Location* out,
   const Node* area = node.Find("area");
   const Node* volume = node.Find("volume");
   if (area || volume) {
-    MapReader map(node, what, {"area", "volume"}, diags);
+    MapReader map(node, what, kLocationKeys, diags);
     map.ReportUnknownKeys();
     if (area && volume) {
       diags.Report(DiagCode::kWrongType, volume->loc,
@@ -137,7 +129,7 @@ bool ReadLocation(const Node& node, const std::string& what, Location* out,
 
 void ReadTemplate(const Node& node, model::PartTemplate& t, DiagnosticEngine& diags) {
   std::string what = "template " + Quote(t.name);
-  MapReader map(node, what, {"type", "location", "part", "goal", "footprint"}, diags);
+  MapReader map(node, what, kTemplateKeys, diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
   if (const Node* type = map.Required("type")) {
@@ -212,7 +204,7 @@ void ReadLayout(const Node& node, std::vector<model::LayoutRegion>& layout,
   }
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckName(key, "layout region", diags)) continue;
+    if (!CheckIdentifier(key, "layout region", diags)) continue;
     auto same = [&](const model::LayoutRegion& r) { return r.name == key.scalar; };
     auto it = std::find_if(layout.begin(), layout.end(), same);
     if (it != layout.end()) {
@@ -246,7 +238,7 @@ void ReadTemplates(const Node& node, std::vector<model::PartTemplate>& templates
   }
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckName(key, "template", diags)) continue;
+    if (!CheckIdentifier(key, "template", diags)) continue;
     auto same = [&](const model::PartTemplate& t) { return t.name == key.scalar; };
     auto it = std::find_if(templates.begin(), templates.end(), same);
     if (it != templates.end()) {
@@ -302,7 +294,7 @@ std::optional<model::WorldModel> ReadWorld(const Node& root, DiagnosticEngine& d
   size_t errors = diags.error_count();
   model::WorldModel world;
   world.loc = root.loc;
-  MapReader top(root, "the world file", {"tcc", "name", "description", "perceived"}, diags);
+  MapReader top(root, "the world file", kWorldKeys, diags);
   if (!top.ok()) return std::nullopt;
   top.ReportUnknownKeys();
   if (const Node* version = top.Required("tcc")) {
@@ -322,7 +314,7 @@ std::optional<model::WorldModel> ReadWorld(const Node& root, DiagnosticEngine& d
     std::map<std::string, SourceLoc> seen;
     for (size_t i = 0; i < perceived->keys.size(); ++i) {
       const Node& key = perceived->keys[i];
-      if (!CheckName(key, "perceived part", diags)) continue;
+      if (!CheckIdentifier(key, "perceived part", diags)) continue;
       auto [it, fresh] = seen.emplace(key.scalar, key.loc);
       if (!fresh) {
         Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc,
@@ -334,7 +326,7 @@ std::optional<model::WorldModel> ReadWorld(const Node& root, DiagnosticEngine& d
       p.name = key.scalar;
       p.loc = key.loc;
       std::string what = "perceived part " + Quote(p.name);
-      MapReader map(perceived->items[i], what, {"type", "pose"}, diags);
+      MapReader map(perceived->items[i], what, kPerceivedKeys, diags);
       if (!map.ok()) continue;
       map.ReportUnknownKeys();
       if (const Node* type = map.Required("type")) {

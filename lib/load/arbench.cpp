@@ -9,6 +9,7 @@
 #include "tcc/load/document.h"
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
 #include "readers.h"
 
 namespace tcc::load {
@@ -47,7 +48,7 @@ bool ReadPoint(const Node& n, std::string_view what, Vec3* out, DiagnosticEngine
 
 // ARBench pose: {"origin": [x, y, z] (m), "rotation": {"axis": [..], "angle": a (rad)}}.
 bool ReadArbenchPose(const Node& n, std::string_view what, Pose* out, DiagnosticEngine& diags) {
-  MapReader map(n, std::string(what), {"origin", "rotation"}, diags, kArbenchCodes);
+  MapReader map(n, std::string(what), kArbenchPoseKeys, diags, kArbenchCodes);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
   const Node* origin = map.Required("origin");
@@ -55,7 +56,7 @@ bool ReadArbenchPose(const Node& n, std::string_view what, Pose* out, Diagnostic
   if (!origin || !rotation) return false;
   Vec3 o;
   if (!ReadPoint(*origin, "origin of " + std::string(what), &o, diags)) return false;
-  MapReader rot(*rotation, "rotation of " + std::string(what), {"axis", "angle"}, diags,
+  MapReader rot(*rotation, "rotation of " + std::string(what), kArbenchRotationKeys, diags,
                 kArbenchCodes);
   if (!rot.ok()) return false;
   rot.ReportUnknownKeys();
@@ -157,14 +158,7 @@ PrimitiveKind InferPrimitiveKind(const Node& f) {
 std::optional<Feature> ReadFeature(const Node& node, const std::string& name, const Pose& to_local,
                                    bool yaml_units, DiagnosticEngine& diags) {
   const ReadCodes& codes = yaml_units ? kYamlCodes : kArbenchCodes;
-  MapReader map(node, "feature " + Quote(name), {"label",        "placement",   "featureplacement",
-                                                 "part",         "shapetype",   "positioning",
-                                                 "type",         "axis",        "radius",
-                                                 "center",       "position",    "parameterrange",
-                                                 "paramerrange", "majorradius", "minorradius",
-                                                 "semiangle",    "focal",       "anglexu",
-                                                 "startpoint",   "endpoint",    "infinite",
-                                                 "frame"},
+  MapReader map(node, "feature " + Quote(name), kFeatureKeys,
                 diags, codes);
   if (!map.ok()) return std::nullopt;
   map.ReportUnknownKeys();

@@ -5,15 +5,18 @@
 
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
+
 namespace tcc::load {
 
 using model::Dimension;
 using model::Vec3;
 
-MapReader::MapReader(const Node& node, std::string what, std::initializer_list<const char*> known,
-                     DiagnosticEngine& diags, const ReadCodes& codes)
+MapReader::MapReader(const Node& node, std::string what, const char* const* known_begin,
+                     const char* const* known_end, DiagnosticEngine& diags,
+                     const ReadCodes& codes)
     : node_(node), what_(std::move(what)), diags_(diags), codes_(codes) {
-  for (const char* k : known) known_.emplace_back(k);
+  for (const char* const* k = known_begin; k != known_end; ++k) known_.emplace_back(*k);
   ok_ = node.is_mapping();
   if (!ok_) {
     diags_.Report(codes_.wrong_type, node.loc,
@@ -53,6 +56,15 @@ void WrongType(const Node& n, std::string_view what, std::string_view expected,
 }
 
 }  // namespace
+
+bool CheckIdentifier(const Node& key, std::string_view what, DiagnosticEngine& diags) {
+  if (IsIdentifier(key.scalar)) return true;
+  diags.Report(
+      DiagCode::kInvalidName, key.loc,
+      std::string(what) + " name " + Quote(key.scalar) +
+          " is not an identifier (letters, digits, '_' and '-', not starting with a digit)");
+  return false;
+}
 
 SourceLoc SubLoc(const Node& n, size_t offset, size_t length) {
   SourceLoc loc = n.loc;
@@ -238,7 +250,7 @@ bool ReadDirection(const Node& n, std::string_view what, Vec3* out, DiagnosticEn
 }
 
 bool ReadPose(const Node& n, std::string_view what, model::Pose* out, DiagnosticEngine& diags) {
-  MapReader map(n, std::string(what), {"position", "rpy", "axis", "angle", "quaternion"}, diags);
+  MapReader map(n, std::string(what), kPoseKeys, diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
   bool ok = true;

@@ -1,8 +1,10 @@
 // Typed reading of located document trees, with one diagnostic per problem. Private to load.
 #pragma once
 
+#include <cstddef>
 #include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tcc/model/node.h"
@@ -29,7 +31,13 @@ class MapReader {
   /// \p what names the mapping in messages ("part 'housing'"). If \p node is not a mapping,
   /// a wrong-type error is reported and every lookup returns nullptr.
   MapReader(const Node& node, std::string what, std::initializer_list<const char*> known,
-            DiagnosticEngine& diags, const ReadCodes& codes = kYamlCodes);
+            DiagnosticEngine& diags, const ReadCodes& codes = kYamlCodes)
+      : MapReader(node, std::move(what), known.begin(), known.end(), diags, codes) {}
+  /// The same with one of the key tables of format_keys.h.
+  template <size_t N>
+  MapReader(const Node& node, std::string what, const char* const (&known)[N],
+            DiagnosticEngine& diags, const ReadCodes& codes = kYamlCodes)
+      : MapReader(node, std::move(what), known, known + N, diags, codes) {}
 
   bool ok() const { return ok_; }
   const Node* Get(std::string_view key) const;
@@ -40,6 +48,9 @@ class MapReader {
   const Node& node() const { return node_; }
 
  private:
+  MapReader(const Node& node, std::string what, const char* const* known_begin,
+            const char* const* known_end, DiagnosticEngine& diags, const ReadCodes& codes);
+
   const Node& node_;
   std::string what_;
   std::vector<std::string> known_;
@@ -74,6 +85,9 @@ bool ReadDirection(const Node& n, std::string_view what, model::Vec3* out, Diagn
                    const ReadCodes& codes = kYamlCodes, bool warn_non_unit = true);
 /// A pose: {position, rpy | axis+angle | quaternion} (spec/format.md "Poses").
 bool ReadPose(const Node& n, std::string_view what, model::Pose* out, DiagnosticEngine& diags);
+
+/// Reports invalid-name unless \p key is an identifier; \p what is "part", "task", ...
+bool CheckIdentifier(const Node& key, std::string_view what, DiagnosticEngine& diags);
 
 /// A location pointing into a quantity's text at byte \p offset (for unit errors).
 SourceLoc SubLoc(const Node& n, size_t offset, size_t length);

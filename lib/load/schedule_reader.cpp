@@ -4,6 +4,7 @@
 #include "tcc/model/units.h"
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
 #include "readers.h"
 
 namespace tcc::load {
@@ -67,7 +68,7 @@ void ReadSync(const Node& node, model::ScheduleSpec& spec, DiagnosticEngine& dia
     return;
   }
   for (const Node& item : node.items) {
-    MapReader map(item, "sync constraint", {"from", "to", "min", "max"}, diags);
+    MapReader map(item, "sync constraint", kSyncKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
     model::SyncConstraint c;
@@ -109,7 +110,7 @@ void ReadTools(const Node& node, model::ScheduleSpec& spec, DiagnosticEngine& di
 }  // namespace
 
 void ReadScheduleSection(const Node& node, model::Project& project, DiagnosticEngine& diags) {
-  MapReader map(node, "schedule", {"release", "deadline", "horizon", "sync", "tools"}, diags);
+  MapReader map(node, "schedule", kScheduleKeys, diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
   model::ScheduleSpec& spec = project.schedule;

@@ -7,19 +7,13 @@
 
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
+
 namespace tcc::load {
 
 using model::ParamDecl;
 
 namespace {
-
-bool Named(const Node& key, std::string_view what, DiagnosticEngine& diags) {
-  if (IsIdentifier(key.scalar)) return true;
-  diags.Report(DiagCode::kInvalidName, key.loc,
-               std::string(what) + " name " + Quote(key.scalar) +
-                   " is not an identifier (letters, digits, '_' and '-', not starting with a digit)");
-  return false;
-}
 
 // Reports a second definition of a name (also across imported files); in the prelude an
 // existing name is the project's own and wins silently.
@@ -98,8 +92,7 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
   p->loc = key.loc;
   std::string what = "parameter " + Quote(p->name);
   MapReader map(node, what,
-                {"type", "unit", "set", "default", "min", "max", "teach", "hide", "hidden", "output",
-                 "derive", "display", "description", "model", "frame"},
+                kParamDeclKeys,
                 diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
@@ -138,7 +131,7 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
   if (const Node* m = map.Get("model")) ReadString(*m, "model", &p->model, diags);
   if (const Node* f = map.Get("frame")) ReadString(*f, "frame", &p->model_frame, diags);
   if (const Node* d = map.Get("derive")) {
-    MapReader dm(*d, "derive of " + what, {"table", "key", "column"}, diags);
+    MapReader dm(*d, "derive of " + what, kDeriveKeys, diags);
     if (dm.ok()) {
       dm.ReportUnknownKeys();
       model::Derivation der;
@@ -158,7 +151,7 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
 void ReadParamDecls(const Node& node, std::string_view what, std::vector<ParamDecl>* out, DiagnosticEngine& diags) {
   if (!MappingOf(node, what, diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
-    if (!Named(node.keys[i], "parameter", diags)) continue;
+    if (!CheckIdentifier(node.keys[i], "parameter", diags)) continue;
     ParamDecl p;
     if (ReadParamDecl(node.keys[i], node.items[i], &p, diags)) out->push_back(std::move(p));
   }
@@ -185,7 +178,7 @@ bool ReadTransitionTarget(const Node& node, const std::string& from, const std::
   if (node.is_scalar()) {
     t.to = node.scalar;
   } else {
-    MapReader map(node, "transition on " + Quote(on.empty() ? "next" : on), {"to", "calls", "configure"}, diags);
+    MapReader map(node, "transition on " + Quote(on.empty() ? "next" : on), kTransitionTargetKeys, diags);
     if (!map.ok()) return false;
     map.ReportUnknownKeys();
     const Node* to = map.Required("to");
@@ -195,7 +188,7 @@ bool ReadTransitionTarget(const Node& node, const std::string& from, const std::
         diags.Report(DiagCode::kWrongType, calls->loc, "calls must be a list of {call, args}");
       } else {
         for (const Node& c : calls->items) {
-          MapReader cm(c, "call", {"call", "args"}, diags);
+          MapReader cm(c, "call", kTransitionCallKeys, diags);
           if (!cm.ok()) continue;
           cm.ReportUnknownKeys();
           model::TransitionCall call;
@@ -219,8 +212,7 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
   n.loc = key.loc;
   std::string what = "state " + Quote(n.name) + " of skill " + Quote(skill.name);
   MapReader map(node, what,
-                {"kind", "call", "args", "next", "exits", "condition", "then", "else", "outcome",
-                 "model_actions", "display", "layout"},
+                kSkillStateKeys,
                 diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
@@ -255,7 +247,7 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
       diags.Report(DiagCode::kWrongType, acts->loc, "model_actions must be a list");
     } else {
       for (const Node& a : acts->items) {
-        MapReader am(a, "model action", {"action", "model", "target"}, diags);
+        MapReader am(a, "model action", kModelActionKeys, diags);
         if (!am.ok()) continue;
         am.ReportUnknownKeys();
         model::ModelAction ma;
@@ -298,8 +290,7 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
   s.loc = key.loc;
   std::string what = "skill " + Quote(s.name);
   MapReader map(node, what,
-                {"description", "display", "keywords", "images", "files", "initialize", "params",
-                 "models", "states", "transitions", "dialect"},
+                kSkillKeys,
                 diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
@@ -320,11 +311,11 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
   if (const Node* m = map.Get("models")) {
     if (MappingOf(*m, "models of " + what, diags)) {
       for (size_t i = 0; i < m->keys.size(); ++i) {
-        if (!Named(m->keys[i], "model", diags)) continue;
+        if (!CheckIdentifier(m->keys[i], "model", diags)) continue;
         model::ModelInstance inst;
         inst.name = m->keys[i].scalar;
         inst.loc = m->keys[i].loc;
-        MapReader im(m->items[i], "model " + Quote(inst.name), {"master", "kind", "pose", "end_pose", "hide"}, diags);
+        MapReader im(m->items[i], "model " + Quote(inst.name), kSkillModelKeys, diags);
         if (!im.ok()) continue;
         im.ReportUnknownKeys();
         if (const Node* ms = im.Required("master", &inst.loc)) ReadString(*ms, "master", &inst.master, diags);
@@ -344,7 +335,7 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
   if (const Node* states = map.Required("states", &key.loc)) {
     if (MappingOf(*states, "states of " + what, diags)) {
       for (size_t i = 0; i < states->keys.size(); ++i) {
-        if (!Named(states->keys[i], "state", diags)) continue;
+        if (!CheckIdentifier(states->keys[i], "state", diags)) continue;
         ReadSkillNode(states->keys[i], states->items[i], s, diags);
       }
     }
@@ -354,7 +345,7 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
       diags.Report(DiagCode::kWrongType, ts->loc, "transitions must be a list of {from, to, on}");
     } else {
       for (const Node& t : ts->items) {
-        MapReader tm(t, "transition", {"from", "to", "on", "calls", "configure"}, diags);
+        MapReader tm(t, "transition", kSkillTransitionKeys, diags);
         if (!tm.ok()) continue;
         tm.ReportUnknownKeys();
         const Node* from = tm.Required("from");
@@ -416,12 +407,12 @@ void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryCo
   if (!MappingOf(node, "atomic_skills", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!Named(key, "atomic skill", diags) || !Unique(project.atomic_skills, key, "atomic skill", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "atomic skill", diags) || !Unique(project.atomic_skills, key, "atomic skill", ctx, diags)) continue;
     model::AtomicSkill a;
     a.name = key.scalar;
     a.loc = key.loc;
     MapReader map(node.items[i], "atomic skill " + Quote(a.name),
-                  {"description", "params", "events", "inputs", "outputs", "monitors"}, diags);
+                  kAtomicSkillKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
     if (const Node* d = map.Get("description")) ReadString(*d, "description", &a.description, diags);
@@ -472,11 +463,11 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
   if (!MappingOf(node, "profiles", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!Named(key, "profile", diags) || !Unique(project.profiles, key, "controller profile", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "profile", diags) || !Unique(project.profiles, key, "controller profile", ctx, diags)) continue;
     model::ControllerProfile p;
     p.name = key.scalar;
     p.loc = key.loc;
-    MapReader map(node.items[i], "profile " + Quote(p.name), {"description", "implements", "commands"}, diags);
+    MapReader map(node.items[i], "profile " + Quote(p.name), kProfileKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
     if (const Node* d = map.Get("description")) ReadString(*d, "description", &p.description, diags);
@@ -487,7 +478,7 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
           model::CommandSignature c;
           c.name = cmds->keys[j].scalar;
           c.loc = cmds->keys[j].loc;
-          MapReader cm(cmds->items[j], "command " + Quote(c.name), {"display", "returns", "args"}, diags);
+          MapReader cm(cmds->items[j], "command " + Quote(c.name), kCommandKeys, diags);
           if (!cm.ok()) continue;
           cm.ReportUnknownKeys();
           if (const Node* d = cm.Get("display")) ReadString(*d, "display", &c.display_name, diags);
@@ -497,7 +488,7 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
               diags.Report(DiagCode::kWrongType, args->loc, "args must be a list of {name, type, length, out}");
             } else {
               for (const Node& a : args->items) {
-                MapReader am(a, "argument", {"name", "type", "length", "out", "unit"}, diags);
+                MapReader am(a, "argument", kCommandArgKeys, diags);
                 if (!am.ok()) continue;
                 am.ReportUnknownKeys();
                 model::CommandArg arg;
@@ -534,7 +525,7 @@ void ReadSkills(const Node& node, model::Project& project, const LibraryContext&
   if (!MappingOf(node, "skills", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!Named(key, "skill", diags) || !Unique(project.skills, key, "skill", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "skill", diags) || !Unique(project.skills, key, "skill", ctx, diags)) continue;
     ReadSkill(key, node.items[i], project, diags);
   }
 }
@@ -543,11 +534,11 @@ void ReadMasters(const Node& node, model::Project& project, const LibraryContext
   if (!MappingOf(node, "model_masters", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!Named(key, "model master", diags) || !Unique(project.masters, key, "model master", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "model master", diags) || !Unique(project.masters, key, "model master", ctx, diags)) continue;
     model::ModelMaster m;
     m.name = key.scalar;
     m.loc = key.loc;
-    MapReader map(node.items[i], "model master " + Quote(m.name), {"file", "image", "frames"}, diags);
+    MapReader map(node.items[i], "model master " + Quote(m.name), kMasterKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
     if (const Node* f = map.Get("file")) ReadString(*f, "file", &m.file, diags);
@@ -570,12 +561,12 @@ void ReadTables(const Node& node, model::Project& project, const LibraryContext&
   if (!MappingOf(node, "tables", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!Named(key, "table", diags) || !Unique(project.tables, key, "table", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "table", diags) || !Unique(project.tables, key, "table", ctx, diags)) continue;
     model::Table t;
     t.name = key.scalar;
     t.loc = key.loc;
     std::string what = "table " + Quote(t.name);
-    MapReader map(node.items[i], what, {"description", "key", "columns", "rows"}, diags);
+    MapReader map(node.items[i], what, kTableKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
     if (const Node* d = map.Get("description")) ReadString(*d, "description", &t.description, diags);
@@ -665,7 +656,7 @@ void ReadSelection(const Node& node, model::Project& project, const LibraryConte
       continue;
     }
     for (const Node& c : list.items) {
-      MapReader cm(c, "candidate skill", {"skill", "when", "why", "infer", "params"}, diags);
+      MapReader cm(c, "candidate skill", kCandidateKeys, diags);
       if (!cm.ok()) continue;
       cm.ReportUnknownKeys();
       model::SkillCandidate cand;
@@ -677,7 +668,7 @@ void ReadSelection(const Node& node, model::Project& project, const LibraryConte
       if (const Node* w = cm.Get("why")) ReadString(*w, "why", &cand.why, diags);
       if (const Node* p = cm.Get("params")) ReadArguments(*p, "params", &cand.params, diags);
       if (const Node* inf = cm.Get("infer")) {
-        MapReader im(*inf, "infer", {"rulebase", "inputs", "outputs"}, diags);
+        MapReader im(*inf, "infer", kInferKeys, diags);
         if (im.ok()) {
           im.ReportUnknownKeys();
           model::InferSpec spec;

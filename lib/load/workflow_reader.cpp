@@ -2,6 +2,8 @@
 #include "skill_reader.h"
 #include "tcc/support/strings.h"
 
+#include "format_keys.h"
+
 namespace tcc::load {
 
 namespace {
@@ -34,8 +36,7 @@ void ReadNode(const Node& key, const Node& node, model::Workflow& wf, Diagnostic
   n.loc = key.loc;
   std::string what = "node " + Quote(n.name) + " of workflow " + Quote(wf.name);
   MapReader map(node, what,
-                {"kind", "task", "skill", "workflow", "condition", "then", "else", "next", "outcome",
-                 "bind", "models", "params", "description"},
+                kWorkflowNodeKeys,
                 diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
@@ -86,7 +87,7 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
   wf->name = name;
   wf->loc = loc;
   std::string what = "workflow " + Quote(name);
-  MapReader map(node, what, {"description", "params", "models", "nodes", "edges"}, diags);
+  MapReader map(node, what, kWorkflowKeys, diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
   if (const Node* d = map.Get("description")) ReadString(*d, "description", &wf->description, diags);
@@ -98,7 +99,7 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
         model::FlowParam p;
         p.name = ps->keys[i].scalar;
         p.loc = ps->keys[i].loc;
-        MapReader pm(ps->items[i], "flow parameter " + Quote(p.name), {"type", "unit", "value"}, diags);
+        MapReader pm(ps->items[i], "flow parameter " + Quote(p.name), kFlowParamKeys, diags);
         if (!pm.ok()) continue;
         pm.ReportUnknownKeys();
         const Node* t = pm.Required("type", &p.loc);
@@ -133,7 +134,7 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
         model::FlowModel m;
         m.name = ms->keys[i].scalar;
         m.loc = ms->keys[i].loc;
-        MapReader mm(ms->items[i], "model " + Quote(m.name), {"part", "master"}, diags);
+        MapReader mm(ms->items[i], "model " + Quote(m.name), kFlowModelKeys, diags);
         if (!mm.ok()) continue;
         mm.ReportUnknownKeys();
         if (const Node* p = mm.Get("part")) ReadString(*p, "part", &m.part, diags);
@@ -163,7 +164,7 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
       diags.Report(DiagCode::kWrongType, edges->loc, "edges must be a list of {from, to, when}");
     } else {
       for (const Node& e : edges->items) {
-        MapReader em(e, "edge", {"from", "to", "when"}, diags);
+        MapReader em(e, "edge", kEdgeKeys, diags);
         if (!em.ok()) continue;
         em.ReportUnknownKeys();
         model::WorkflowEdge edge;

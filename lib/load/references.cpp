@@ -1,0 +1,134 @@
+// Once every file is read: the parts, features, tools, tasks and agents that tasks name are
+// looked up, with a did-you-mean when they are unknown (spec/format.md "Tasks").
+#include "tcc/support/strings.h"
+
+#include "loader_state.h"
+
+namespace tcc::load::loader {
+
+using model::Part;
+using model::Task;
+using model::TaskType;
+
+namespace {
+
+void ReportUnknown(LoaderState& s, DiagCode code, const SourceLoc& loc, const std::string& kind,
+                   const std::string& name, const std::vector<std::string>& candidates) {
+  std::string guess = ClosestMatch(name, candidates);
+  SourceLoc at = loc;
+  Diagnostic& d =
+      s.diags.Report(code, at,
+                     "unknown " + kind + " " + Quote(name) +
+                         (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+  if (!guess.empty()) {
+    SourceLoc fix_loc = at;
+    fix_loc.length = static_cast<uint32_t>(name.size());
+    d.fix = FixHint{fix_loc, guess};
+  }
+}
+
+void ResolveFeatureRef(LoaderState& s, model::FeatureRef& ref, bool needs_feature,
+                       const std::vector<std::string>& part_names, const std::string& what) {
+  int index = s.PartIndex(ref.part);
+  if (index < 0) {
+    SourceLoc at = ref.loc;
+    if (at.line) at.length = static_cast<uint32_t>(ref.part.size());
+    ReportUnknown(s, DiagCode::kUnknownPart, at, "part", ref.part, part_names);
+    return;
+  }
+  const Part& part = s.project.parts[index];
+  if (ref.feature.empty()) {
+    if (needs_feature) {
+      s.diags.Report(DiagCode::kMalformedReference, ref.loc,
+                     what + " needs a feature: write '" + ref.part + ".<feature>'");
+      return;
+    }
+    ref.part_index = index;
+    return;
+  }
+  if (!part.FindFeature(ref.feature) && !s.parts_without_cad.count(part.name)) {
+    std::vector<std::string> names;
+    for (const model::Feature& f : part.features) names.push_back(f.name);
+    std::string guess = ClosestMatch(ref.feature, names);
+    SourceLoc at = ref.loc;
+    // Point at the feature half of 'part.feature' when the reference is on one line.
+    if (at.line && !at.path.empty()) {
+      at.column += static_cast<uint32_t>(ref.part.size() + 1);
+      at.length = static_cast<uint32_t>(ref.feature.size());
+    }
+    Diagnostic& d =
+        s.diags.Report(DiagCode::kUnknownFeature, at,
+                       "part " + Quote(ref.part) + " has no feature " + Quote(ref.feature) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+    if (!guess.empty()) d.fix = FixHint{at, guess};
+    if (names.empty())
+      d.notes.push_back({part.loc, "part " + Quote(ref.part) + " has no features"});
+    else
+      d.notes.push_back(
+          {part.loc, "part " + Quote(ref.part) + " has features " + Join(names, ", ")});
+    return;
+  }
+  ref.part_index = index;
+}
+
+}  // namespace
+
+void ResolveReferences(LoaderState& s) {
+  ApplyMasters(s);
+  model::Project& project = s.project;
+  std::vector<std::string> part_names, task_names;
+  for (const Part& p : project.parts) part_names.push_back(p.name);
+  for (const Task& t : project.tasks) task_names.push_back(t.name);
+  for (Task& task : project.tasks) {
+    std::string what = "task " + Quote(task.name);
+    bool needs_feature = RolesOf(task.type).moving_needs_feature;
+    if (task.type != TaskType::kToolChange)
+      ResolveFeatureRef(s, task.moving, needs_feature, part_names, what);
+    if (task.target)
+      ResolveFeatureRef(s, *task.target,
+                        task.type != TaskType::kPickAndPlace || !task.target->feature.empty(),
+                        part_names, what);
+    if (task.target && task.moving.valid() && task.target->valid() &&
+        task.moving.part_index == task.target->part_index) {
+      s.diags.Report(DiagCode::kSelfReference, task.target->loc,
+                     what + " relates part " + Quote(task.moving.part) + " to itself");
+    }
+    if (task.type == TaskType::kToolChange && !task.tool.empty()) {
+      std::vector<std::string> tool_names;
+      bool found = false;
+      for (const model::Tool& t : project.cell.tools) {
+        tool_names.push_back(t.name);
+        found |= t.name == task.tool;
+      }
+      if (!found)
+        ReportUnknown(s, DiagCode::kUnknownTool, task.tool_loc, "tool", task.tool, tool_names);
+    }
+    for (model::TaskDependency& dep : task.after) {
+      dep.task_index = s.TaskIndex(dep.task);
+      if (dep.task_index < 0) {
+        ReportUnknown(s, DiagCode::kUnknownTask, dep.loc, "task", dep.task, task_names);
+      } else if (dep.task == task.name) {
+        s.diags.Report(DiagCode::kSelfReference, dep.loc, what + " cannot come after itself");
+        dep.task_index = -1;
+      }
+    }
+    if (!task.agent.empty()) {
+      std::vector<std::string> agent_names;
+      bool found = false;
+      for (const model::Agent& a : project.cell.agents) {
+        agent_names.push_back(a.name);
+        found |= a.name == task.agent;
+      }
+      if (!found) {
+        std::string guess = ClosestMatch(task.agent, agent_names);
+        s.diags.Report(
+            DiagCode::kUnknownAgent, task.agent_loc,
+            "unknown agent " + Quote(task.agent) + " (the cell defines " +
+                (agent_names.empty() ? std::string("no agents") : Join(agent_names, ", ")) + ")" +
+                (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+      }
+    }
+  }
+}
+
+}  // namespace tcc::load::loader
