@@ -158,8 +158,7 @@ PrimitiveKind InferPrimitiveKind(const Node& f) {
 std::optional<Feature> ReadFeature(const Node& node, const std::string& name, const Pose& to_local,
                                    bool yaml_units, DiagnosticEngine& diags) {
   const ReadCodes& codes = yaml_units ? kYamlCodes : kArbenchCodes;
-  MapReader map(node, "feature " + Quote(name), kFeatureKeys,
-                diags, codes);
+  MapReader map(node, "feature " + Quote(name), kFeatureKeys, diags, codes);
   if (!map.ok()) return std::nullopt;
   map.ReportUnknownKeys();
   Feature f;

@@ -13,13 +13,13 @@ namespace tcc::load {
 // The top-level keys of format v1. Later format additions are optional keys, so files
 // written today stay valid.
 inline constexpr const char* kTopLevelKeys[] = {
-    "tcc",       "name",     "description", "import",    "parts", "tasks",   "cell",
-    "skills",    "atomic_skills", "profiles", "tables", "model_masters", "workflow",
-    "workflows", "selection", "ontology",   "layout",    "templates", "world", "schedule"};
+    "tcc",      "name",          "description", "import",        "parts",
+    "tasks",    "cell",          "skills",      "atomic_skills", "profiles",
+    "tables",   "model_masters", "workflow",    "workflows",     "selection",
+    "ontology", "layout",        "templates",   "world",         "schedule"};
 
-inline constexpr const char* kPartKeys[] = {"cad",      "mesh",     "fixed",
-                                            "pose",     "start",    "material",
-                                            "features", "placements", "master"};
+inline constexpr const char* kPartKeys[] = {"cad",      "mesh",     "fixed",      "pose",  "start",
+                                            "material", "features", "placements", "master"};
 /// `mesh: {file, unit}` (a plain string is the file).
 inline constexpr const char* kMeshKeys[] = {"file", "unit"};
 
@@ -57,11 +57,10 @@ inline constexpr const char* kPoseKeys[] = {"position", "rpy", "axis", "angle", 
 // ---- features, in workflow files and ARBench exports (spec/format.md "Features") ----------
 
 inline constexpr const char* kFeatureKeys[] = {
-    "label",     "placement", "featureplacement", "part",           "shapetype",
-    "positioning", "type",    "axis",             "radius",         "center",
-    "position",  "parameterrange", "paramerrange", "majorradius",   "minorradius",
-    "semiangle", "focal",     "anglexu",          "startpoint",     "endpoint",
-    "infinite",  "frame"};
+    "label",        "placement",   "featureplacement", "part",      "shapetype", "positioning",
+    "type",         "axis",        "radius",           "center",    "position",  "parameterrange",
+    "paramerrange", "majorradius", "minorradius",      "semiangle", "focal",     "anglexu",
+    "startpoint",   "endpoint",    "infinite",         "frame"};
 /// An ARBench placement: {origin, rotation: {axis, angle}}.
 inline constexpr const char* kArbenchPoseKeys[] = {"origin", "rotation"};
 inline constexpr const char* kArbenchRotationKeys[] = {"axis", "angle"};
@@ -69,22 +68,21 @@ inline constexpr const char* kArbenchRotationKeys[] = {"axis", "angle"};
 // ---- skills, profiles, masters, tables, selection (spec/skills.md) ------------------------
 
 inline constexpr const char* kParamDeclKeys[] = {
-    "type",   "unit",   "set",     "default",     "min",   "max",  "teach", "hide",
-    "hidden", "output", "derive",  "display",     "description", "model", "frame"};
+    "type",   "unit",   "set",    "default", "min",         "max",   "teach", "hide",
+    "hidden", "output", "derive", "display", "description", "model", "frame"};
 inline constexpr const char* kDeriveKeys[] = {"table", "key", "column"};
 /// A state's `then:`/`else:`/exit written as a mapping rather than a state name.
 inline constexpr const char* kTransitionTargetKeys[] = {"to", "calls", "configure"};
 inline constexpr const char* kTransitionCallKeys[] = {"call", "args"};
-inline constexpr const char* kSkillStateKeys[] = {
-    "kind", "call", "args",    "next",          "exits",   "condition",
-    "then", "else", "outcome", "model_actions", "display", "layout"};
+inline constexpr const char* kSkillStateKeys[] = {"kind",    "call",          "args",    "next",
+                                                  "exits",   "condition",     "then",    "else",
+                                                  "outcome", "model_actions", "display", "layout"};
 inline constexpr const char* kModelActionKeys[] = {"action", "model", "target"};
-inline constexpr const char* kSkillKeys[] = {"description", "display", "keywords", "images",
-                                             "files",       "initialize", "params", "models",
+inline constexpr const char* kSkillKeys[] = {"description", "display",     "keywords", "images",
+                                             "files",       "initialize",  "params",   "models",
                                              "states",      "transitions", "dialect"};
 inline constexpr const char* kSkillModelKeys[] = {"master", "kind", "pose", "end_pose", "hide"};
-inline constexpr const char* kSkillTransitionKeys[] = {"from", "to", "on", "calls",
-                                                       "configure"};
+inline constexpr const char* kSkillTransitionKeys[] = {"from", "to", "on", "calls", "configure"};
 inline constexpr const char* kAtomicSkillKeys[] = {"description", "params",  "events",
                                                    "inputs",      "outputs", "monitors"};
 inline constexpr const char* kProfileKeys[] = {"description", "implements", "commands"};
@@ -98,8 +96,8 @@ inline constexpr const char* kInferKeys[] = {"rulebase", "inputs", "outputs"};
 // ---- workflows (spec/workflows.md) --------------------------------------------------------
 
 inline constexpr const char* kWorkflowNodeKeys[] = {
-    "kind",    "task", "skill",  "workflow", "condition", "then",       "else",
-    "next",    "outcome", "bind", "models",  "params",    "description"};
+    "kind", "task",    "skill", "workflow", "condition", "then",       "else",
+    "next", "outcome", "bind",  "models",   "params",    "description"};
 inline constexpr const char* kWorkflowKeys[] = {"description", "params", "models", "nodes",
                                                 "edges"};
 inline constexpr const char* kFlowParamKeys[] = {"type", "unit", "value"};
@@ -117,8 +115,7 @@ inline constexpr const char* kPerceivedKeys[] = {"type", "pose"};
 
 // ---- schedule (spec/format.md) --------------------------------------------------------------
 
-inline constexpr const char* kScheduleKeys[] = {"release", "deadline", "horizon", "sync",
-                                                "tools"};
+inline constexpr const char* kScheduleKeys[] = {"release", "deadline", "horizon", "sync", "tools"};
 inline constexpr const char* kSyncKeys[] = {"from", "to", "min", "max"};
 
 }  // namespace tcc::load

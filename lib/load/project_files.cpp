@@ -229,9 +229,8 @@ FileId ReadReferenced(LoaderState& s, const FileRef& ref, const SourceLoc& loc,
 
 }  // namespace loader
 
-std::optional<model::Project> LoadProject(const std::string& entry_path,
-                                          const LoadOptions& options, SourceManager& sources,
-                                          DiagnosticEngine& diags) {
+std::optional<model::Project> LoadProject(const std::string& entry_path, const LoadOptions& options,
+                                          SourceManager& sources, DiagnosticEngine& diags) {
   loader::LoaderState s(options, sources, diags);
   std::string entry = fs::path(entry_path).lexically_normal().generic_string();
   s.root = options.project_root.empty()

@@ -13,8 +13,7 @@ using model::Dimension;
 using model::Vec3;
 
 MapReader::MapReader(const Node& node, std::string what, const char* const* known_begin,
-                     const char* const* known_end, DiagnosticEngine& diags,
-                     const ReadCodes& codes)
+                     const char* const* known_end, DiagnosticEngine& diags, const ReadCodes& codes)
     : node_(node), what_(std::move(what)), diags_(diags), codes_(codes) {
   for (const char* const* k = known_begin; k != known_end; ++k) known_.emplace_back(*k);
   ok_ = node.is_mapping();

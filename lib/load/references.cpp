@@ -16,10 +16,9 @@ void ReportUnknown(LoaderState& s, DiagCode code, const SourceLoc& loc, const st
                    const std::string& name, const std::vector<std::string>& candidates) {
   std::string guess = ClosestMatch(name, candidates);
   SourceLoc at = loc;
-  Diagnostic& d =
-      s.diags.Report(code, at,
-                     "unknown " + kind + " " + Quote(name) +
-                         (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+  Diagnostic& d = s.diags.Report(code, at,
+                                 "unknown " + kind + " " + Quote(name) +
+                                     (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
   if (!guess.empty()) {
     SourceLoc fix_loc = at;
     fix_loc.length = static_cast<uint32_t>(name.size());

@@ -18,13 +18,14 @@ namespace {
 // Reports a second definition of a name (also across imported files); in the prelude an
 // existing name is the project's own and wins silently.
 template <typename T>
-bool Unique(const std::vector<T>& existing, const Node& key, std::string_view what, const LibraryContext& ctx,
-            DiagnosticEngine& diags) {
+bool Unique(const std::vector<T>& existing, const Node& key, std::string_view what,
+            const LibraryContext& ctx, DiagnosticEngine& diags) {
   for (const T& e : existing) {
     if (e.name == key.scalar) {
       if (ctx.prelude) return false;
-      Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc,
-                                   std::string(what) + " " + Quote(key.scalar) + " is defined twice");
+      Diagnostic& d =
+          diags.Report(DiagCode::kDuplicateDefinition, key.loc,
+                       std::string(what) + " " + Quote(key.scalar) + " is defined twice");
       d.notes.push_back({e.loc, "first defined here"});
       return false;
     }
@@ -34,19 +35,22 @@ bool Unique(const std::vector<T>& existing, const Node& key, std::string_view wh
 
 bool MappingOf(const Node& node, std::string_view what, DiagnosticEngine& diags) {
   if (node.is_mapping()) return true;
-  diags.Report(DiagCode::kWrongType, node.loc,
-               std::string(what) + " must be a mapping from names to definitions, not a " + node.KindName());
+  diags.Report(
+      DiagCode::kWrongType, node.loc,
+      std::string(what) + " must be a mapping from names to definitions, not a " + node.KindName());
   return false;
 }
 
-std::vector<std::string> ReadNameList(const Node& node, std::string_view what, DiagnosticEngine& diags) {
+std::vector<std::string> ReadNameList(const Node& node, std::string_view what,
+                                      DiagnosticEngine& diags) {
   std::vector<std::string> out;
   if (node.is_scalar()) {
     out.push_back(node.scalar);
     return out;
   }
   if (!node.is_sequence()) {
-    diags.Report(DiagCode::kWrongType, node.loc, std::string(what) + " must be a list of names, not a " + node.KindName());
+    diags.Report(DiagCode::kWrongType, node.loc,
+                 std::string(what) + " must be a list of names, not a " + node.KindName());
     return out;
   }
   for (const Node& item : node.items) {
@@ -61,11 +65,13 @@ bool ReadType(const Node& node, std::string_view what, model::Type* type, std::s
   std::string t;
   if (!ReadString(node, what, &t, diags)) return false;
   if (!model::ParseValueKind(t, &type->kind)) {
-    static const std::vector<std::string> kKinds = {"bool", "int", "scalar", "vec3", "rotation", "pose", "frame", "string"};
+    static const std::vector<std::string> kKinds = {"bool",     "int",  "scalar", "vec3",
+                                                    "rotation", "pose", "frame",  "string"};
     std::string guess = ClosestMatch(t, kKinds);
-    Diagnostic& d = diags.Report(DiagCode::kInvalidValue, node.loc,
-                                 "unknown type " + Quote(t) + "; expected one of " + Join(kKinds, ", ") +
-                                     (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
+    Diagnostic& d =
+        diags.Report(DiagCode::kInvalidValue, node.loc,
+                     "unknown type " + Quote(t) + "; expected one of " + Join(kKinds, ", ") +
+                         (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
     if (!guess.empty()) d.fix = FixHint{node.loc, guess};
     return false;
   }
@@ -75,7 +81,8 @@ bool ReadType(const Node& node, std::string_view what, model::Type* type, std::s
     double scale;
     size_t off, len;
     if (!model::ParseUnit(u, &scale, &type->dim, &off, &len)) {
-      diags.Report(DiagCode::kUnknownUnit, SubLoc(*unit, off, len), "unknown unit " + Quote(u.substr(off, len)));
+      diags.Report(DiagCode::kUnknownUnit, SubLoc(*unit, off, len),
+                   "unknown unit " + Quote(u.substr(off, len)));
       return false;
     }
     if (type->kind != model::ValueKind::kScalar && type->kind != model::ValueKind::kVec3) {
@@ -91,20 +98,24 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
   p->name = key.scalar;
   p->loc = key.loc;
   std::string what = "parameter " + Quote(p->name);
-  MapReader map(node, what,
-                kParamDeclKeys,
-                diags);
+  MapReader map(node, what, kParamDeclKeys, diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
   const Node* type = map.Required("type", &key.loc);
-  if (!type || !ReadType(*type, "type of " + what, &p->type, &p->unit, map.Get("unit"), diags)) return false;
+  if (!type || !ReadType(*type, "type of " + what, &p->type, &p->unit, map.Get("unit"), diags))
+    return false;
   if (const Node* s = map.Get("set")) {
     std::string set;
     if (ReadString(*s, "set", &set, diags)) {
-      if (set == "primary") p->set = model::ParamSet::kPrimary;
-      else if (set == "secondary") p->set = model::ParamSet::kSecondary;
-      else if (set == "internal") p->set = model::ParamSet::kInternal;
-      else diags.Report(DiagCode::kInvalidValue, s->loc, "set must be primary, secondary or internal, not " + Quote(set));
+      if (set == "primary")
+        p->set = model::ParamSet::kPrimary;
+      else if (set == "secondary")
+        p->set = model::ParamSet::kSecondary;
+      else if (set == "internal")
+        p->set = model::ParamSet::kInternal;
+      else
+        diags.Report(DiagCode::kInvalidValue, s->loc,
+                     "set must be primary, secondary or internal, not " + Quote(set));
     }
   }
   if (const Node* d = map.Get("default")) {
@@ -120,7 +131,8 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
   bound("min", &p->min);
   bound("max", &p->max);
   if (p->min && p->max && *p->min > *p->max) {
-    diags.Report(DiagCode::kValueOutOfRange, map.Get("min")->loc, "min of " + what + " is above its max");
+    diags.Report(DiagCode::kValueOutOfRange, map.Get("min")->loc,
+                 "min of " + what + " is above its max");
   }
   if (const Node* t = map.Get("teach")) ReadBool(*t, "teach", &p->teach, diags);
   if (const Node* h = map.Get("hide")) ReadBool(*h, "hide", &p->hidden, diags);
@@ -138,7 +150,8 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
       der.loc = d->loc;
       const Node* table = dm.Required("table");
       const Node* k = dm.Required("key");
-      if (table && k && ReadString(*table, "table", &der.table, diags) && ReadString(*k, "key", &der.key, diags)) {
+      if (table && k && ReadString(*table, "table", &der.table, diags) &&
+          ReadString(*k, "key", &der.key, diags)) {
         der.column = p->name;
         if (const Node* c = dm.Get("column")) ReadString(*c, "column", &der.column, diags);
         p->derive = der;
@@ -148,7 +161,8 @@ bool ReadParamDecl(const Node& key, const Node& node, ParamDecl* p, DiagnosticEn
   return true;
 }
 
-void ReadParamDecls(const Node& node, std::string_view what, std::vector<ParamDecl>* out, DiagnosticEngine& diags) {
+void ReadParamDecls(const Node& node, std::string_view what, std::vector<ParamDecl>* out,
+                    DiagnosticEngine& diags) {
   if (!MappingOf(node, what, diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     if (!CheckIdentifier(node.keys[i], "parameter", diags)) continue;
@@ -157,7 +171,8 @@ void ReadParamDecls(const Node& node, std::string_view what, std::vector<ParamDe
   }
 }
 
-void ReadAttachments(const Node& node, std::vector<model::Attachment>* out, DiagnosticEngine& diags) {
+void ReadAttachments(const Node& node, std::vector<model::Attachment>* out,
+                     DiagnosticEngine& diags) {
   if (!node.is_sequence()) {
     diags.Report(DiagCode::kWrongType, node.loc, "attachments must be a list of file names");
     return;
@@ -178,7 +193,8 @@ bool ReadTransitionTarget(const Node& node, const std::string& from, const std::
   if (node.is_scalar()) {
     t.to = node.scalar;
   } else {
-    MapReader map(node, "transition on " + Quote(on.empty() ? "next" : on), kTransitionTargetKeys, diags);
+    MapReader map(node, "transition on " + Quote(on.empty() ? "next" : on), kTransitionTargetKeys,
+                  diags);
     if (!map.ok()) return false;
     map.ReportUnknownKeys();
     const Node* to = map.Required("to");
@@ -195,38 +211,46 @@ bool ReadTransitionTarget(const Node& node, const std::string& from, const std::
           call.loc = c.loc;
           const Node* name = cm.Required("call");
           if (!name || !ReadString(*name, "call", &call.call, diags)) continue;
-          if (const Node* a = cm.Get("args")) ReadArguments(*a, "args of call " + Quote(call.call), &call.args, diags);
+          if (const Node* a = cm.Get("args"))
+            ReadArguments(*a, "args of call " + Quote(call.call), &call.args, diags);
           t.calls.push_back(std::move(call));
         }
       }
     }
-    if (const Node* cfg = map.Get("configure")) ReadArguments(*cfg, "configure", &t.configure, diags);
+    if (const Node* cfg = map.Get("configure"))
+      ReadArguments(*cfg, "configure", &t.configure, diags);
   }
   out->push_back(std::move(t));
   return true;
 }
 
-void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, DiagnosticEngine& diags) {
+void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill,
+                   DiagnosticEngine& diags) {
   model::SkillNode n;
   n.name = key.scalar;
   n.loc = key.loc;
   std::string what = "state " + Quote(n.name) + " of skill " + Quote(skill.name);
-  MapReader map(node, what,
-                kSkillStateKeys,
-                diags);
+  MapReader map(node, what, kSkillStateKeys, diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
   std::string kind = map.Get("call") ? "call" : "";
   if (const Node* k = map.Get("kind")) ReadString(*k, "kind", &kind, diags);
-  if (kind == "initial") n.kind = model::SkillNode::Kind::kInitial;
-  else if (kind == "final") n.kind = model::SkillNode::Kind::kFinal;
-  else if (kind == "call") n.kind = model::SkillNode::Kind::kCall;
-  else if (kind == "decision") n.kind = model::SkillNode::Kind::kDecision;
-  else if (kind == "merge") n.kind = model::SkillNode::Kind::kMerge;
+  if (kind == "initial")
+    n.kind = model::SkillNode::Kind::kInitial;
+  else if (kind == "final")
+    n.kind = model::SkillNode::Kind::kFinal;
+  else if (kind == "call")
+    n.kind = model::SkillNode::Kind::kCall;
+  else if (kind == "decision")
+    n.kind = model::SkillNode::Kind::kDecision;
+  else if (kind == "merge")
+    n.kind = model::SkillNode::Kind::kMerge;
   else {
-    diags.Report(DiagCode::kInvalidValue, map.Get("kind") ? map.Get("kind")->loc : key.loc,
-                 what + (kind.empty() ? " needs 'call' or a 'kind' (initial, final, decision, merge)"
-                                      : " has unknown kind " + Quote(kind) + "; expected initial, final, call, decision or merge"));
+    diags.Report(
+        DiagCode::kInvalidValue, map.Get("kind") ? map.Get("kind")->loc : key.loc,
+        what + (kind.empty() ? " needs 'call' or a 'kind' (initial, final, decision, merge)"
+                             : " has unknown kind " + Quote(kind) +
+                                   "; expected initial, final, call, decision or merge"));
     return;
   }
   if (n.kind == model::SkillNode::Kind::kCall) {
@@ -235,7 +259,8 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
     n.call_loc = c->loc;
   }
   if (const Node* a = map.Get("args")) ReadArguments(*a, "args of " + what, &n.args, diags);
-  if (const Node* c = map.Get("condition")) ReadValueExpr(*c, "condition of " + what, &n.condition, diags);
+  if (const Node* c = map.Get("condition"))
+    ReadValueExpr(*c, "condition of " + what, &n.condition, diags);
   if (n.kind == model::SkillNode::Kind::kDecision && n.condition.empty()) {
     diags.Report(DiagCode::kMissingField, key.loc, what + " is a decision without a 'condition'");
   }
@@ -255,11 +280,16 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
         std::string action;
         const Node* an = am.Required("action");
         const Node* mn = am.Required("model");
-        if (!an || !mn || !ReadString(*an, "action", &action, diags) || !ReadString(*mn, "model", &ma.model, diags)) continue;
-        if (action == "attach") ma.kind = model::ModelAction::Kind::kAttach;
-        else if (action == "detach") ma.kind = model::ModelAction::Kind::kDetach;
+        if (!an || !mn || !ReadString(*an, "action", &action, diags) ||
+            !ReadString(*mn, "model", &ma.model, diags))
+          continue;
+        if (action == "attach")
+          ma.kind = model::ModelAction::Kind::kAttach;
+        else if (action == "detach")
+          ma.kind = model::ModelAction::Kind::kDetach;
         else {
-          diags.Report(DiagCode::kInvalidValue, an->loc, "model action must be attach or detach, not " + Quote(action));
+          diags.Report(DiagCode::kInvalidValue, an->loc,
+                       "model action must be attach or detach, not " + Quote(action));
           continue;
         }
         if (const Node* t = am.Get("target")) ReadValueExpr(*t, "target", &ma.target, diags);
@@ -267,15 +297,19 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
       }
     }
   }
-  if (const Node* next = map.Get("next")) ReadTransitionTarget(*next, n.name, "", &skill.transitions, diags);
-  if (const Node* then = map.Get("then")) ReadTransitionTarget(*then, n.name, "true", &skill.transitions, diags);
-  if (const Node* els = map.Get("else")) ReadTransitionTarget(*els, n.name, "false", &skill.transitions, diags);
+  if (const Node* next = map.Get("next"))
+    ReadTransitionTarget(*next, n.name, "", &skill.transitions, diags);
+  if (const Node* then = map.Get("then"))
+    ReadTransitionTarget(*then, n.name, "true", &skill.transitions, diags);
+  if (const Node* els = map.Get("else"))
+    ReadTransitionTarget(*els, n.name, "false", &skill.transitions, diags);
   // `exits:` rather than `on:`: YAML 1.1 readers (PyYAML, many editors) read the key `on` as
   // the boolean true.
   if (const Node* on = map.Get("exits")) {
     if (MappingOf(*on, "exits", diags)) {
       for (size_t i = 0; i < on->keys.size(); ++i) {
-        if (ReadTransitionTarget(on->items[i], n.name, on->keys[i].scalar, &skill.transitions, diags)) {
+        if (ReadTransitionTarget(on->items[i], n.name, on->keys[i].scalar, &skill.transitions,
+                                 diags)) {
           skill.transitions.back().loc = on->keys[i].loc;  // errors about the event point at it
         }
       }
@@ -284,14 +318,13 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill, Diagn
   skill.nodes.push_back(std::move(n));
 }
 
-void ReadSkill(const Node& key, const Node& node, model::Project& project, DiagnosticEngine& diags) {
+void ReadSkill(const Node& key, const Node& node, model::Project& project,
+               DiagnosticEngine& diags) {
   model::Skill s;
   s.name = key.scalar;
   s.loc = key.loc;
   std::string what = "skill " + Quote(s.name);
-  MapReader map(node, what,
-                kSkillKeys,
-                diags);
+  MapReader map(node, what, kSkillKeys, diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
   if (const Node* d = map.Get("description")) ReadString(*d, "description", &s.description, diags);
@@ -303,8 +336,11 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
   if (const Node* d = map.Get("dialect")) {
     std::string dialect;
     if (ReadString(*d, "dialect", &dialect, diags)) {
-      if (dialect == "teaching") s.teaching_dialect = true;
-      else if (dialect != "tcc") diags.Report(DiagCode::kInvalidValue, d->loc, "dialect must be tcc or teaching, not " + Quote(dialect));
+      if (dialect == "teaching")
+        s.teaching_dialect = true;
+      else if (dialect != "tcc")
+        diags.Report(DiagCode::kInvalidValue, d->loc,
+                     "dialect must be tcc or teaching, not " + Quote(dialect));
     }
   }
   if (const Node* p = map.Get("params")) ReadParamDecls(*p, "params of " + what, &s.params, diags);
@@ -318,15 +354,19 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
         MapReader im(m->items[i], "model " + Quote(inst.name), kSkillModelKeys, diags);
         if (!im.ok()) continue;
         im.ReportUnknownKeys();
-        if (const Node* ms = im.Required("master", &inst.loc)) ReadString(*ms, "master", &inst.master, diags);
+        if (const Node* ms = im.Required("master", &inst.loc))
+          ReadString(*ms, "master", &inst.master, diags);
         if (const Node* k = im.Get("kind")) {
           ReadString(*k, "kind", &inst.kind, diags);
           if (inst.kind != "work" && inst.kind != "env" && inst.kind != "ee") {
-            diags.Report(DiagCode::kInvalidValue, k->loc, "model kind must be work, env or ee, not " + Quote(inst.kind));
+            diags.Report(DiagCode::kInvalidValue, k->loc,
+                         "model kind must be work, env or ee, not " + Quote(inst.kind));
           }
         }
-        if (const Node* p = im.Get("pose")) ReadValueExpr(*p, "pose of model " + Quote(inst.name), &inst.pose, diags);
-        if (const Node* p = im.Get("end_pose")) ReadValueExpr(*p, "end pose of model " + Quote(inst.name), &inst.end_pose, diags);
+        if (const Node* p = im.Get("pose"))
+          ReadValueExpr(*p, "pose of model " + Quote(inst.name), &inst.pose, diags);
+        if (const Node* p = im.Get("end_pose"))
+          ReadValueExpr(*p, "end pose of model " + Quote(inst.name), &inst.end_pose, diags);
         if (const Node* h = im.Get("hide")) ReadBool(*h, "hide", &inst.hidden, diags);
         s.models.push_back(std::move(inst));
       }
@@ -361,7 +401,8 @@ void ReadSkill(const Node& key, const Node& node, model::Project& project, Diagn
 
 }  // namespace
 
-bool ReadValueExpr(const Node& node, std::string_view what, model::ExprText* out, DiagnosticEngine& diags) {
+bool ReadValueExpr(const Node& node, std::string_view what, model::ExprText* out,
+                   DiagnosticEngine& diags) {
   out->loc = node.loc;
   if (node.is_scalar()) {
     out->text = node.scalar;
@@ -373,7 +414,8 @@ bool ReadValueExpr(const Node& node, std::string_view what, model::ExprText* out
     std::string text = "[";
     for (size_t i = 0; i < node.items.size(); ++i) {
       if (!node.items[i].is_scalar()) {
-        diags.Report(DiagCode::kWrongType, node.items[i].loc, std::string(what) + ": vector elements must be numbers");
+        diags.Report(DiagCode::kWrongType, node.items[i].loc,
+                     std::string(what) + ": vector elements must be numbers");
         return false;
       }
       text += (i ? ", " : "") + node.items[i].scalar;
@@ -393,36 +435,44 @@ bool ReadValueExpr(const Node& node, std::string_view what, model::ExprText* out
   return false;
 }
 
-void ReadArguments(const Node& node, std::string_view what, std::vector<model::Argument>* out, DiagnosticEngine& diags) {
+void ReadArguments(const Node& node, std::string_view what, std::vector<model::Argument>* out,
+                   DiagnosticEngine& diags) {
   if (!MappingOf(node, what, diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     model::Argument a;
     a.name = node.keys[i].scalar;
     a.loc = node.keys[i].loc;
-    if (ReadValueExpr(node.items[i], std::string(what) + " " + Quote(a.name), &a.value, diags)) out->push_back(std::move(a));
+    if (ReadValueExpr(node.items[i], std::string(what) + " " + Quote(a.name), &a.value, diags))
+      out->push_back(std::move(a));
   }
 }
 
-void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryContext& ctx,
+                      DiagnosticEngine& diags) {
   if (!MappingOf(node, "atomic_skills", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckIdentifier(key, "atomic skill", diags) || !Unique(project.atomic_skills, key, "atomic skill", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "atomic skill", diags) ||
+        !Unique(project.atomic_skills, key, "atomic skill", ctx, diags))
+      continue;
     model::AtomicSkill a;
     a.name = key.scalar;
     a.loc = key.loc;
-    MapReader map(node.items[i], "atomic skill " + Quote(a.name),
-                  kAtomicSkillKeys, diags);
+    MapReader map(node.items[i], "atomic skill " + Quote(a.name), kAtomicSkillKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
-    if (const Node* d = map.Get("description")) ReadString(*d, "description", &a.description, diags);
-    if (const Node* p = map.Get("params")) ReadParamDecls(*p, "params of atomic skill " + Quote(a.name), &a.params, diags);
-    if (const Node* e = map.Required("events", &key.loc)) a.events = ReadNameList(*e, "events", diags);
+    if (const Node* d = map.Get("description"))
+      ReadString(*d, "description", &a.description, diags);
+    if (const Node* p = map.Get("params"))
+      ReadParamDecls(*p, "params of atomic skill " + Quote(a.name), &a.params, diags);
+    if (const Node* e = map.Required("events", &key.loc))
+      a.events = ReadNameList(*e, "events", diags);
     if (const Node* in = map.Get("inputs")) a.inputs = ReadNameList(*in, "inputs", diags);
     if (const Node* o = map.Get("outputs")) a.outputs = ReadNameList(*o, "outputs", diags);
     if (const Node* ms = map.Get("monitors")) {
       if (!ms->is_sequence()) {
-        diags.Report(DiagCode::kWrongType, ms->loc, "monitors must be a list of {event, kind, ...}");
+        diags.Report(DiagCode::kWrongType, ms->loc,
+                     "monitors must be a list of {event, kind, ...}");
       } else {
         for (const Node& m : ms->items) {
           if (!m.is_mapping()) {
@@ -433,13 +483,16 @@ void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryCo
           md.loc = m.loc;
           for (size_t k = 0; k < m.keys.size(); ++k) {
             const std::string& key = m.keys[k].scalar;
-            if (key == "event") ReadString(m.items[k], "event", &md.event, diags);
-            else if (key == "kind") ReadString(m.items[k], "kind", &md.kind, diags);
+            if (key == "event")
+              ReadString(m.items[k], "event", &md.event, diags);
+            else if (key == "kind")
+              ReadString(m.items[k], "kind", &md.kind, diags);
             else {
               model::Argument arg;
               arg.name = key;
               arg.loc = m.keys[k].loc;
-              if (ReadValueExpr(m.items[k], "monitor setting " + Quote(key), &arg.value, diags)) md.args.push_back(arg);
+              if (ReadValueExpr(m.items[k], "monitor setting " + Quote(key), &arg.value, diags))
+                md.args.push_back(arg);
             }
           }
           if (md.event.empty() || md.kind.empty()) {
@@ -447,8 +500,9 @@ void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryCo
             continue;
           }
           if (std::find(a.events.begin(), a.events.end(), md.event) == a.events.end()) {
-            diags.Report(DiagCode::kUnknownEvent, m.loc, "monitor raises " + Quote(md.event) + ", which atomic skill " +
-                                                             Quote(a.name) + " does not declare in its events");
+            diags.Report(DiagCode::kUnknownEvent, m.loc,
+                         "monitor raises " + Quote(md.event) + ", which atomic skill " +
+                             Quote(a.name) + " does not declare in its events");
             continue;
           }
           a.monitors.push_back(std::move(md));
@@ -459,19 +513,24 @@ void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryCo
   }
 }
 
-void ReadProfiles(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadProfiles(const Node& node, model::Project& project, const LibraryContext& ctx,
+                  DiagnosticEngine& diags) {
   if (!MappingOf(node, "profiles", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckIdentifier(key, "profile", diags) || !Unique(project.profiles, key, "controller profile", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "profile", diags) ||
+        !Unique(project.profiles, key, "controller profile", ctx, diags))
+      continue;
     model::ControllerProfile p;
     p.name = key.scalar;
     p.loc = key.loc;
     MapReader map(node.items[i], "profile " + Quote(p.name), kProfileKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
-    if (const Node* d = map.Get("description")) ReadString(*d, "description", &p.description, diags);
-    if (const Node* im = map.Get("implements")) p.implements = ReadNameList(*im, "implements", diags);
+    if (const Node* d = map.Get("description"))
+      ReadString(*d, "description", &p.description, diags);
+    if (const Node* im = map.Get("implements"))
+      p.implements = ReadNameList(*im, "implements", diags);
     if (const Node* cmds = map.Get("commands")) {
       if (MappingOf(*cmds, "commands", diags)) {
         for (size_t j = 0; j < cmds->keys.size(); ++j) {
@@ -485,7 +544,8 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
           if (const Node* r = cm.Get("returns")) ReadString(*r, "returns", &c.returns, diags);
           if (const Node* args = cm.Get("args")) {
             if (!args->is_sequence()) {
-              diags.Report(DiagCode::kWrongType, args->loc, "args must be a list of {name, type, length, out}");
+              diags.Report(DiagCode::kWrongType, args->loc,
+                           "args must be a list of {name, type, length, out}");
             } else {
               for (const Node& a : args->items) {
                 MapReader am(a, "argument", kCommandArgKeys, diags);
@@ -495,15 +555,20 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
                 arg.loc = a.loc;
                 const Node* n = am.Required("name");
                 const Node* t = am.Required("type");
-                if (!n || !t || !ReadString(*n, "name", &arg.name, diags) || !ReadString(*t, "type", &arg.type, diags)) continue;
+                if (!n || !t || !ReadString(*n, "name", &arg.name, diags) ||
+                    !ReadString(*t, "type", &arg.type, diags))
+                  continue;
                 if (arg.type != "double" && arg.type != "int" && arg.type != "string") {
-                  diags.Report(DiagCode::kInvalidValue, t->loc, "argument type must be double, int or string, not " + Quote(arg.type));
+                  diags.Report(
+                      DiagCode::kInvalidValue, t->loc,
+                      "argument type must be double, int or string, not " + Quote(arg.type));
                   continue;
                 }
                 long len = 1;
                 if (const Node* l = am.Get("length")) {
                   if (ReadInt(*l, "length", &len, diags) && (len < 1 || len > 64)) {
-                    diags.Report(DiagCode::kValueOutOfRange, l->loc, "argument length must be 1 to 64");
+                    diags.Report(DiagCode::kValueOutOfRange, l->loc,
+                                 "argument length must be 1 to 64");
                     len = 1;
                   }
                 }
@@ -521,20 +586,25 @@ void ReadProfiles(const Node& node, model::Project& project, const LibraryContex
   }
 }
 
-void ReadSkills(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadSkills(const Node& node, model::Project& project, const LibraryContext& ctx,
+                DiagnosticEngine& diags) {
   if (!MappingOf(node, "skills", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckIdentifier(key, "skill", diags) || !Unique(project.skills, key, "skill", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "skill", diags) || !Unique(project.skills, key, "skill", ctx, diags))
+      continue;
     ReadSkill(key, node.items[i], project, diags);
   }
 }
 
-void ReadMasters(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadMasters(const Node& node, model::Project& project, const LibraryContext& ctx,
+                 DiagnosticEngine& diags) {
   if (!MappingOf(node, "model_masters", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckIdentifier(key, "model master", diags) || !Unique(project.masters, key, "model master", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "model master", diags) ||
+        !Unique(project.masters, key, "model master", ctx, diags))
+      continue;
     model::ModelMaster m;
     m.name = key.scalar;
     m.loc = key.loc;
@@ -549,7 +619,8 @@ void ReadMasters(const Node& node, model::Project& project, const LibraryContext
           model::MasterFrame fr;
           fr.name = frames->keys[j].scalar;
           fr.loc = frames->keys[j].loc;
-          if (ReadValueExpr(frames->items[j], "frame " + Quote(fr.name), &fr.value, diags)) m.frames.push_back(std::move(fr));
+          if (ReadValueExpr(frames->items[j], "frame " + Quote(fr.name), &fr.value, diags))
+            m.frames.push_back(std::move(fr));
         }
       }
     }
@@ -557,11 +628,13 @@ void ReadMasters(const Node& node, model::Project& project, const LibraryContext
   }
 }
 
-void ReadTables(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadTables(const Node& node, model::Project& project, const LibraryContext& ctx,
+                DiagnosticEngine& diags) {
   if (!MappingOf(node, "tables", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
-    if (!CheckIdentifier(key, "table", diags) || !Unique(project.tables, key, "table", ctx, diags)) continue;
+    if (!CheckIdentifier(key, "table", diags) || !Unique(project.tables, key, "table", ctx, diags))
+      continue;
     model::Table t;
     t.name = key.scalar;
     t.loc = key.loc;
@@ -569,7 +642,8 @@ void ReadTables(const Node& node, model::Project& project, const LibraryContext&
     MapReader map(node.items[i], what, kTableKeys, diags);
     if (!map.ok()) continue;
     map.ReportUnknownKeys();
-    if (const Node* d = map.Get("description")) ReadString(*d, "description", &t.description, diags);
+    if (const Node* d = map.Get("description"))
+      ReadString(*d, "description", &t.description, diags);
     if (const Node* k = map.Required("key", &key.loc)) ReadString(*k, "key", &t.key, diags);
     const Node* cols = map.Required("columns", &key.loc);
     if (cols && MappingOf(*cols, "columns", diags)) {
@@ -579,8 +653,10 @@ void ReadTables(const Node& node, model::Project& project, const LibraryContext&
         if (!ReadString(cols->items[j], "column unit", &c.unit, diags)) continue;
         double scale;
         size_t off, len;
-        if (!c.unit.empty() && c.unit != "1" && !model::ParseUnit(c.unit, &scale, &c.dim, &off, &len)) {
-          diags.Report(DiagCode::kUnknownUnit, SubLoc(cols->items[j], off, len), "unknown unit " + Quote(c.unit.substr(off, len)));
+        if (!c.unit.empty() && c.unit != "1" &&
+            !model::ParseUnit(c.unit, &scale, &c.dim, &off, &len)) {
+          diags.Report(DiagCode::kUnknownUnit, SubLoc(cols->items[j], off, len),
+                       "unknown unit " + Quote(c.unit.substr(off, len)));
           continue;
         }
         t.columns.push_back(std::move(c));
@@ -606,21 +682,25 @@ void ReadTables(const Node& node, model::Project& project, const LibraryContext&
             for (const auto& cc : t.columns) names.push_back(cc.name);
             names.push_back("source");
             std::string guess = ClosestMatch(col, names);
-            diags.Report(DiagCode::kUnknownKey, r.keys[k].loc, "unknown column " + Quote(col) + " in " + what +
-                                                                  (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+            diags.Report(DiagCode::kUnknownKey, r.keys[k].loc,
+                         "unknown column " + Quote(col) + " in " + what +
+                             (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
             continue;
           }
           double v;
-          if (ReadQuantity(r.items[k], col + " of row " + Quote(row.key), c->dim, &v, diags)) row.values[col] = v;
+          if (ReadQuantity(r.items[k], col + " of row " + Quote(row.key), c->dim, &v, diags))
+            row.values[col] = v;
         }
         for (const auto& c : t.columns) {
           if (!row.values.count(c.name)) {
-            diags.Report(DiagCode::kMissingField, row.loc, "row " + Quote(row.key) + " of " + what + " has no " + Quote(c.name));
+            diags.Report(DiagCode::kMissingField, row.loc,
+                         "row " + Quote(row.key) + " of " + what + " has no " + Quote(c.name));
           }
         }
         if (row.source.empty()) {
-          diags.Report(DiagCode::kMissingField, row.loc, "row " + Quote(row.key) + " of " + what +
-                                                              " has no 'source' (say where the numbers come from)");
+          diags.Report(DiagCode::kMissingField, row.loc,
+                       "row " + Quote(row.key) + " of " + what +
+                           " has no 'source' (say where the numbers come from)");
         }
         t.rows.push_back(std::move(row));
       }
@@ -629,21 +709,24 @@ void ReadTables(const Node& node, model::Project& project, const LibraryContext&
   }
 }
 
-void ReadSelection(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags) {
+void ReadSelection(const Node& node, model::Project& project, const LibraryContext& ctx,
+                   DiagnosticEngine& diags) {
   if (!MappingOf(node, "selection", diags)) return;
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
     model::TaskType type;
     if (!model::ParseTaskType(key.scalar, &type)) {
       std::string guess = ClosestMatch(key.scalar, model::TaskTypeNames());
-      diags.Report(DiagCode::kInvalidValue, key.loc, "unknown task type " + Quote(key.scalar) +
-                                                         (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+      diags.Report(DiagCode::kInvalidValue, key.loc,
+                   "unknown task type " + Quote(key.scalar) +
+                       (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
       continue;
     }
     if (const model::SelectionRule* existing = project.FindSelection(key.scalar)) {
       if (ctx.prelude) continue;  // the project's own rule for this task type wins
-      Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc,
-                                   "the selection rule for " + Quote(key.scalar) + " tasks is defined twice");
+      Diagnostic& d =
+          diags.Report(DiagCode::kDuplicateDefinition, key.loc,
+                       "the selection rule for " + Quote(key.scalar) + " tasks is defined twice");
       d.notes.push_back({existing->loc, "first defined here"});
       continue;
     }
@@ -652,7 +735,8 @@ void ReadSelection(const Node& node, model::Project& project, const LibraryConte
     rule.loc = key.loc;
     const Node& list = node.items[i];
     if (!list.is_sequence()) {
-      diags.Report(DiagCode::kWrongType, list.loc, "a selection rule is a list of candidate skills");
+      diags.Report(DiagCode::kWrongType, list.loc,
+                   "a selection rule is a list of candidate skills");
       continue;
     }
     for (const Node& c : list.items) {
@@ -673,13 +757,15 @@ void ReadSelection(const Node& node, model::Project& project, const LibraryConte
           im.ReportUnknownKeys();
           model::InferSpec spec;
           spec.loc = inf->loc;
-          if (const Node* r = im.Required("rulebase")) ReadString(*r, "rulebase", &spec.rulebase, diags);
+          if (const Node* r = im.Required("rulebase"))
+            ReadString(*r, "rulebase", &spec.rulebase, diags);
           if (const Node* in = im.Get("inputs")) ReadArguments(*in, "inputs", &spec.inputs, diags);
           if (const Node* out = im.Get("outputs")) {
             if (MappingOf(*out, "outputs", diags)) {
               for (size_t k = 0; k < out->keys.size(); ++k) {
                 std::string sym;
-                if (ReadString(out->items[k], "output", &sym, diags)) spec.outputs.emplace_back(out->keys[k].scalar, sym);
+                if (ReadString(out->items[k], "output", &sym, diags))
+                  spec.outputs.emplace_back(out->keys[k].scalar, sym);
               }
             }
           }

@@ -1,16 +1,18 @@
 // The workflow sections of tcc YAML: `workflow:` and `workflows:` (spec/workflows.md).
-#include "skill_reader.h"
 #include "tcc/support/strings.h"
 
 #include "format_keys.h"
+#include "skill_reader.h"
 
 namespace tcc::load {
 
 namespace {
 
-void ReadBindings(const Node& node, std::string_view what, std::vector<model::Binding>* out, DiagnosticEngine& diags) {
+void ReadBindings(const Node& node, std::string_view what, std::vector<model::Binding>* out,
+                  DiagnosticEngine& diags) {
   if (!node.is_mapping()) {
-    diags.Report(DiagCode::kWrongType, node.loc, std::string(what) + " must map parameters to flow parameters or model frames");
+    diags.Report(DiagCode::kWrongType, node.loc,
+                 std::string(what) + " must map parameters to flow parameters or model frames");
     return;
   }
   for (size_t i = 0; i < node.keys.size(); ++i) {
@@ -35,24 +37,32 @@ void ReadNode(const Node& key, const Node& node, model::Workflow& wf, Diagnostic
   n.name = key.scalar;
   n.loc = key.loc;
   std::string what = "node " + Quote(n.name) + " of workflow " + Quote(wf.name);
-  MapReader map(node, what,
-                kWorkflowNodeKeys,
-                diags);
+  MapReader map(node, what, kWorkflowNodeKeys, diags);
   if (!map.ok()) return;
   map.ReportUnknownKeys();
   std::string kind;
-  if (const Node* k = map.Get("kind")) ReadString(*k, "kind", &kind, diags);
-  else if (map.Get("task") || map.Get("skill")) kind = "task";
-  else if (map.Get("workflow")) kind = "workflow";
-  if (kind == "initial") n.kind = model::WorkflowNode::Kind::kInitial;
-  else if (kind == "final") n.kind = model::WorkflowNode::Kind::kFinal;
-  else if (kind == "task") n.kind = model::WorkflowNode::Kind::kTask;
-  else if (kind == "decision") n.kind = model::WorkflowNode::Kind::kDecision;
-  else if (kind == "merge") n.kind = model::WorkflowNode::Kind::kMerge;
-  else if (kind == "workflow") n.kind = model::WorkflowNode::Kind::kSubworkflow;
+  if (const Node* k = map.Get("kind"))
+    ReadString(*k, "kind", &kind, diags);
+  else if (map.Get("task") || map.Get("skill"))
+    kind = "task";
+  else if (map.Get("workflow"))
+    kind = "workflow";
+  if (kind == "initial")
+    n.kind = model::WorkflowNode::Kind::kInitial;
+  else if (kind == "final")
+    n.kind = model::WorkflowNode::Kind::kFinal;
+  else if (kind == "task")
+    n.kind = model::WorkflowNode::Kind::kTask;
+  else if (kind == "decision")
+    n.kind = model::WorkflowNode::Kind::kDecision;
+  else if (kind == "merge")
+    n.kind = model::WorkflowNode::Kind::kMerge;
+  else if (kind == "workflow")
+    n.kind = model::WorkflowNode::Kind::kSubworkflow;
   else {
     diags.Report(DiagCode::kInvalidValue, map.Get("kind") ? map.Get("kind")->loc : key.loc,
-                 what + (kind.empty() ? " needs 'task', 'skill', 'workflow' or a 'kind' (initial, final, decision, merge)"
+                 what + (kind.empty() ? " needs 'task', 'skill', 'workflow' or a 'kind' (initial, "
+                                        "final, decision, merge)"
                                       : " has unknown kind " + Quote(kind)));
     return;
   }
@@ -68,7 +78,8 @@ void ReadNode(const Node& key, const Node& node, model::Workflow& wf, Diagnostic
     ReadString(*w, "workflow", &n.workflow, diags);
     n.ref_loc = w->loc;
   }
-  if (const Node* c = map.Get("condition")) ReadValueExpr(*c, "condition of " + what, &n.condition, diags);
+  if (const Node* c = map.Get("condition"))
+    ReadValueExpr(*c, "condition of " + what, &n.condition, diags);
   if (n.kind == model::WorkflowNode::Kind::kDecision && n.condition.empty()) {
     diags.Report(DiagCode::kMissingField, key.loc, what + " is a decision without a 'condition'");
   }
@@ -76,24 +87,29 @@ void ReadNode(const Node& key, const Node& node, model::Workflow& wf, Diagnostic
   if (const Node* b = map.Get("bind")) ReadBindings(*b, "bind of " + what, &n.bindings, diags);
   if (const Node* m = map.Get("models")) ReadBindings(*m, "models of " + what, &n.models, diags);
   if (const Node* p = map.Get("params")) ReadArguments(*p, "params of " + what, &n.params, diags);
-  if (const Node* next = map.Get("next")) ReadEdgeTarget(*next, n.name, model::WorkflowEdge::When::kAlways, wf, diags);
-  if (const Node* then = map.Get("then")) ReadEdgeTarget(*then, n.name, model::WorkflowEdge::When::kTrue, wf, diags);
-  if (const Node* els = map.Get("else")) ReadEdgeTarget(*els, n.name, model::WorkflowEdge::When::kFalse, wf, diags);
+  if (const Node* next = map.Get("next"))
+    ReadEdgeTarget(*next, n.name, model::WorkflowEdge::When::kAlways, wf, diags);
+  if (const Node* then = map.Get("then"))
+    ReadEdgeTarget(*then, n.name, model::WorkflowEdge::When::kTrue, wf, diags);
+  if (const Node* els = map.Get("else"))
+    ReadEdgeTarget(*els, n.name, model::WorkflowEdge::When::kFalse, wf, diags);
   wf.nodes.push_back(std::move(n));
 }
 
-bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& node, model::Workflow* wf,
-                  DiagnosticEngine& diags) {
+bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& node,
+                  model::Workflow* wf, DiagnosticEngine& diags) {
   wf->name = name;
   wf->loc = loc;
   std::string what = "workflow " + Quote(name);
   MapReader map(node, what, kWorkflowKeys, diags);
   if (!map.ok()) return false;
   map.ReportUnknownKeys();
-  if (const Node* d = map.Get("description")) ReadString(*d, "description", &wf->description, diags);
+  if (const Node* d = map.Get("description"))
+    ReadString(*d, "description", &wf->description, diags);
   if (const Node* ps = map.Get("params")) {
     if (!ps->is_mapping()) {
-      diags.Report(DiagCode::kWrongType, ps->loc, "params of " + what + " must map names to flow parameters");
+      diags.Report(DiagCode::kWrongType, ps->loc,
+                   "params of " + what + " must map names to flow parameters");
     } else {
       for (size_t i = 0; i < ps->keys.size(); ++i) {
         model::FlowParam p;
@@ -107,15 +123,18 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
         std::string type;
         if (!ReadString(*t, "type", &type, diags)) continue;
         if (!model::ParseValueKind(type, &p.type.kind)) {
-          diags.Report(DiagCode::kInvalidValue, t->loc, "unknown type " + Quote(type) +
-                                                            "; expected bool, int, scalar, vec3, rotation, pose or string");
+          diags.Report(DiagCode::kInvalidValue, t->loc,
+                       "unknown type " + Quote(type) +
+                           "; expected bool, int, scalar, vec3, rotation, pose or string");
           continue;
         }
         if (const Node* u = pm.Get("unit")) {
           double scale;
           size_t off, len;
-          if (ReadString(*u, "unit", &p.unit, diags) && !model::ParseUnit(p.unit, &scale, &p.type.dim, &off, &len)) {
-            diags.Report(DiagCode::kUnknownUnit, SubLoc(*u, off, len), "unknown unit " + Quote(p.unit.substr(off, len)));
+          if (ReadString(*u, "unit", &p.unit, diags) &&
+              !model::ParseUnit(p.unit, &scale, &p.type.dim, &off, &len)) {
+            diags.Report(DiagCode::kUnknownUnit, SubLoc(*u, off, len),
+                         "unknown unit " + Quote(p.unit.substr(off, len)));
           }
         }
         if (const Node* v = pm.Get("value")) {
@@ -128,7 +147,8 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
   }
   if (const Node* ms = map.Get("models")) {
     if (!ms->is_mapping()) {
-      diags.Report(DiagCode::kWrongType, ms->loc, "models of " + what + " must map names to {part} or {master}");
+      diags.Report(DiagCode::kWrongType, ms->loc,
+                   "models of " + what + " must map names to {part} or {master}");
     } else {
       for (size_t i = 0; i < ms->keys.size(); ++i) {
         model::FlowModel m;
@@ -140,7 +160,8 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
         if (const Node* p = mm.Get("part")) ReadString(*p, "part", &m.part, diags);
         if (const Node* s = mm.Get("master")) ReadString(*s, "master", &m.master, diags);
         if (m.part.empty() == m.master.empty()) {
-          diags.Report(DiagCode::kMissingField, m.loc, "model " + Quote(m.name) + " needs exactly one of 'part' or 'master'");
+          diags.Report(DiagCode::kMissingField, m.loc,
+                       "model " + Quote(m.name) + " needs exactly one of 'part' or 'master'");
         }
         wf->models.push_back(std::move(m));
       }
@@ -148,11 +169,13 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
   }
   if (const Node* nodes = map.Required("nodes", &loc)) {
     if (!nodes->is_mapping()) {
-      diags.Report(DiagCode::kWrongType, nodes->loc, "nodes of " + what + " must map node names to nodes");
+      diags.Report(DiagCode::kWrongType, nodes->loc,
+                   "nodes of " + what + " must map node names to nodes");
     } else {
       for (size_t i = 0; i < nodes->keys.size(); ++i) {
         if (!IsIdentifier(nodes->keys[i].scalar)) {
-          diags.Report(DiagCode::kInvalidName, nodes->keys[i].loc, "node name " + Quote(nodes->keys[i].scalar) + " is not an identifier");
+          diags.Report(DiagCode::kInvalidName, nodes->keys[i].loc,
+                       "node name " + Quote(nodes->keys[i].scalar) + " is not an identifier");
           continue;
         }
         ReadNode(nodes->keys[i], nodes->items[i], *wf, diags);
@@ -171,10 +194,13 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
         edge.loc = e.loc;
         const Node* f = em.Required("from");
         const Node* t = em.Required("to");
-        if (!f || !t || !ReadString(*f, "from", &edge.from, diags) || !ReadString(*t, "to", &edge.to, diags)) continue;
+        if (!f || !t || !ReadString(*f, "from", &edge.from, diags) ||
+            !ReadString(*t, "to", &edge.to, diags))
+          continue;
         if (const Node* w = em.Get("when")) {
           bool b;
-          if (ReadBool(*w, "when", &b, diags)) edge.when = b ? model::WorkflowEdge::When::kTrue : model::WorkflowEdge::When::kFalse;
+          if (ReadBool(*w, "when", &b, diags))
+            edge.when = b ? model::WorkflowEdge::When::kTrue : model::WorkflowEdge::When::kFalse;
         }
         wf->edges.push_back(std::move(edge));
       }
@@ -187,7 +213,8 @@ bool ReadWorkflow(const std::string& name, const SourceLoc& loc, const Node& nod
 
 void ReadMainWorkflow(const Node& node, model::Project& project, DiagnosticEngine& diags) {
   if (project.workflow) {
-    Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, node.loc, "the main workflow is defined twice");
+    Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, node.loc,
+                                 "the main workflow is defined twice");
     d.notes.push_back({project.workflow->loc, "first defined here"});
     return;
   }
@@ -203,16 +230,19 @@ void ReadWorkflows(const Node& node, model::Project& project, DiagnosticEngine& 
   for (size_t i = 0; i < node.keys.size(); ++i) {
     const Node& key = node.keys[i];
     if (!IsIdentifier(key.scalar)) {
-      diags.Report(DiagCode::kInvalidName, key.loc, "workflow name " + Quote(key.scalar) + " is not an identifier");
+      diags.Report(DiagCode::kInvalidName, key.loc,
+                   "workflow name " + Quote(key.scalar) + " is not an identifier");
       continue;
     }
     if (const model::Workflow* existing = project.FindWorkflow(key.scalar)) {
-      Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc, "workflow " + Quote(key.scalar) + " is defined twice");
+      Diagnostic& d = diags.Report(DiagCode::kDuplicateDefinition, key.loc,
+                                   "workflow " + Quote(key.scalar) + " is defined twice");
       d.notes.push_back({existing->loc, "first defined here"});
       continue;
     }
     model::Workflow wf;
-    if (ReadWorkflow(key.scalar, key.loc, node.items[i], &wf, diags)) project.workflows.push_back(std::move(wf));
+    if (ReadWorkflow(key.scalar, key.loc, node.items[i], &wf, diags))
+      project.workflows.push_back(std::move(wf));
   }
 }
 

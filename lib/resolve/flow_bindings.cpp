@@ -43,8 +43,7 @@ void DeclareFlow(ResolverState& s, const Frame& f) {
   }
 }
 
-const model::Binding* FindBinding(const std::vector<model::Binding>& list,
-                                  std::string_view name) {
+const model::Binding* FindBinding(const std::vector<model::Binding>& list, std::string_view name) {
   for (const auto& b : list) {
     if (b.param == name) return &b;
   }
@@ -158,8 +157,8 @@ void CheckBindingType(ResolverState& s, const model::ParamDecl& d, const model::
   }
   if (BindingTypesMatch(d.type, source_type)) return;
   s.diags.Report(DiagCode::kBindingTypeMismatch, b.loc,
-                 "parameter " + Quote(d.name) + " is " + WithArticle(d.type.ToString()) +
-                     ", but " + (t.kind == Target::kFrame ? "the frame " : "flow parameter ") +
+                 "parameter " + Quote(d.name) + " is " + WithArticle(d.type.ToString()) + ", but " +
+                     (t.kind == Target::kFrame ? "the frame " : "flow parameter ") +
                      Quote(b.source) + " is " + WithArticle(source_type.ToString()));
 }
 

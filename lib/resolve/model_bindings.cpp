@@ -50,12 +50,12 @@ void CheckModelPoses(ResolverState& s, const Pending& p, const Scope& scope,
         double dist = (left.position - expected->position).norm();
         double angle = left.rotation.angularDistance(expected->rotation);
         if (dist > 1e-3 || angle > M_PI / 180) {
-          Diagnostic& d = s.diags.Report(
-              DiagCode::kModelPoseMismatch, at,
-              Quote(p.instance.path) + " expects " + Quote(rm.bound) + " " +
-                  FormatSignificant(dist * 1000, 4) + " mm and " +
-                  FormatSignificant(angle * 180 / M_PI, 4) + " deg away from where " +
-                  Quote(it->second.by) + " leaves it");
+          Diagnostic& d =
+              s.diags.Report(DiagCode::kModelPoseMismatch, at,
+                             Quote(p.instance.path) + " expects " + Quote(rm.bound) + " " +
+                                 FormatSignificant(dist * 1000, 4) + " mm and " +
+                                 FormatSignificant(angle * 180 / M_PI, 4) +
+                                 " deg away from where " + Quote(it->second.by) + " leaves it");
           d.notes.push_back({it->second.loc, Quote(it->second.by) + " leaves it here"});
         }
       }

@@ -87,10 +87,10 @@ bool Derive(ResolverState& s, ResolvedParam& r, const model::ParamDecl& d,
 void CheckOverride(ResolverState& s, const model::ParamDecl& d, const model::Argument& a,
                    const model::Skill& skill) {
   if (d.set == model::ParamSet::kInternal) {
-    Diagnostic& diag = s.diags.Report(DiagCode::kInternalOverride, a.loc,
-                                      Quote(d.name) + " is an internal parameter of skill " +
-                                          Quote(skill.name) +
-                                          "; only the skill's author may change it");
+    Diagnostic& diag =
+        s.diags.Report(DiagCode::kInternalOverride, a.loc,
+                       Quote(d.name) + " is an internal parameter of skill " + Quote(skill.name) +
+                           "; only the skill's author may change it");
     diag.notes.push_back({d.loc, "declared internal here"});
   } else if (d.set == model::ParamSet::kSecondary && (d.default_value || d.derive)) {
     s.diags.Report(DiagCode::kSecondaryOverride, a.loc,
@@ -110,11 +110,11 @@ void CheckRange(ResolverState& s, const ResolvedParam& r, const model::ParamDecl
   std::string unit = d.unit.empty() ? model::SiUnitSymbol(d.type.dim) : d.unit;
   if ((d.min && v < *d.min - 1e-12 * std::abs(*d.min)) ||
       (d.max && v > *d.max + 1e-12 * std::abs(*d.max))) {
-    Diagnostic& diag = s.diags.Report(
-        DiagCode::kParamOutOfRange, r.loc.valid() ? r.loc : d.loc,
-        Quote(d.name) + " of " + Quote(path) + " is " + FormatDouble(v) + " (SI), outside [" +
-            (d.min ? FormatDouble(*d.min) : "-inf") + ", " +
-            (d.max ? FormatDouble(*d.max) : "inf") + "]");
+    Diagnostic& diag =
+        s.diags.Report(DiagCode::kParamOutOfRange, r.loc.valid() ? r.loc : d.loc,
+                       Quote(d.name) + " of " + Quote(path) + " is " + FormatDouble(v) +
+                           " (SI), outside [" + (d.min ? FormatDouble(*d.min) : "-inf") + ", " +
+                           (d.max ? FormatDouble(*d.max) : "inf") + "]");
     diag.notes.push_back({d.loc, "the range is declared here"});
   }
 }
@@ -135,8 +135,10 @@ void ResolveInstance(ResolverState& s, Pending& p) {
         std::vector<std::string> names;
         for (const auto& d : skill.params) names.push_back(d.name);
         std::string guess = ClosestMatch(a.name, names);
-        Diagnostic& d = s.diags.Report(DiagCode::kUnknownParam, a.loc, "skill " + Quote(skill.name) + " has no parameter " + Quote(a.name) +
-                                                                          (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+        Diagnostic& d =
+            s.diags.Report(DiagCode::kUnknownParam, a.loc,
+                           "skill " + Quote(skill.name) + " has no parameter " + Quote(a.name) +
+                               (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
         if (!guess.empty()) d.fix = FixHint{a.loc, guess};
         continue;
       }
@@ -149,8 +151,9 @@ void ResolveInstance(ResolverState& s, Pending& p) {
     for (const model::Binding& b : p.node->bindings) {
       const model::ParamDecl* d = skill.FindParam(b.param);
       if (!d) {
-        s.diags.Report(DiagCode::kUnknownParam, b.loc, "node " + Quote(p.node->name) + " binds " + Quote(b.param) +
-                                                          ", which skill " + Quote(skill.name) + " does not declare");
+        s.diags.Report(DiagCode::kUnknownParam, b.loc,
+                       "node " + Quote(p.node->name) + " binds " + Quote(b.param) +
+                           ", which skill " + Quote(skill.name) + " does not declare");
         continue;
       }
       CheckBindingType(s, *d, b, *p.frame, p.placed);  // also when an explicit value shadows it
@@ -160,7 +163,8 @@ void ResolveInstance(ResolverState& s, Pending& p) {
   // The scope values resolve in: the task context, then parameters as they resolve.
   Scope context_scope;
   if (ctx) {
-    for (const auto& [name, cv] : ctx->symbols) context_scope.Add(name, model::Symbol{cv.value.type, cv.value, false, "task context"});
+    for (const auto& [name, cv] : ctx->symbols)
+      context_scope.Add(name, model::Symbol{cv.value.type, cv.value, false, "task context"});
   }
   Scope params_scope(&context_scope);
   std::map<std::string, ResolvedParam> resolved;
@@ -175,7 +179,8 @@ void ResolveInstance(ResolverState& s, Pending& p) {
   for (const model::ParamDecl& d : skill.params) {
     ResolvedParam r = Blank(d);
     if (auto it = explicit_values.find(d.name); it != explicit_values.end()) {
-      SetFromExpr(s, r, it->second->value, context_scope, dialect, "explicit", it->second->value.loc);
+      SetFromExpr(s, r, it->second->value, context_scope, dialect, "explicit",
+                  it->second->value.loc);
       CheckOverride(s, d, *it->second, skill);
     } else if (const model::Binding* b = p.node ? FindBinding(p.node->bindings, d.name) : nullptr) {
       SetFromBinding(s, r, d, *b, *p.frame, p.placed);
@@ -183,7 +188,8 @@ void ResolveInstance(ResolverState& s, Pending& p) {
       for (const model::Argument& a : ctx->skill_params) {
         if (a.name != d.name) continue;
         std::string source = "inferred:" + a.value.text;
-        if (auto it = ctx->symbols.find(a.value.text); it != ctx->symbols.end()) source = it->second.source;
+        if (auto it = ctx->symbols.find(a.value.text); it != ctx->symbols.end())
+          source = it->second.source;
         SetFromExpr(s, r, a.value, context_scope, dialect, source, a.value.loc);
       }
     }
@@ -215,10 +221,12 @@ void ResolveInstance(ResolverState& s, Pending& p) {
         r.state = ResolvedParam::State::kTaught;
         r.source = "teach";
       } else if (!d.derive) {
-        Diagnostic& diag = s.diags.Report(DiagCode::kMissingPrimaryParam, p.instance.loc,
-                                         std::string(model::ParamSetName(d.set)) + " parameter " + Quote(d.name) + " of " +
-                                             Quote(p.instance.path) + " (skill " + Quote(skill.name) +
-                                             ") has no value: give it in 'params:', bind it to a flow parameter, or mark it 'teach: true'");
+        Diagnostic& diag =
+            s.diags.Report(DiagCode::kMissingPrimaryParam, p.instance.loc,
+                           std::string(model::ParamSetName(d.set)) + " parameter " + Quote(d.name) +
+                               " of " + Quote(p.instance.path) + " (skill " + Quote(skill.name) +
+                               ") has no value: give it in 'params:', bind it to a flow parameter, "
+                               "or mark it 'teach: true'");
         diag.notes.push_back({d.loc, "declared here"});
       }
     }

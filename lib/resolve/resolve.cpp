@@ -15,7 +15,8 @@ std::string SelectedProfile(const model::Project& project, const ResolveOptions&
   return "sim";
 }
 
-bool CheckProgram(const model::Project& project, const ResolveOptions& options, DiagnosticEngine& diags) {
+bool CheckProgram(const model::Project& project, const ResolveOptions& options,
+                  DiagnosticEngine& diags) {
   bool ok = CheckAtomicSkills(project, diags);
   for (const model::Skill& s : project.skills) ok &= CheckSkill(s, project, diags);
   if (project.workflow) ok &= CheckWorkflow(*project.workflow, project, diags);
@@ -27,7 +28,8 @@ bool CheckProgram(const model::Project& project, const ResolveOptions& options, 
     for (const auto& p : project.profiles) names.push_back(p.name);
     std::string guess = ClosestMatch(profile, names);
     Diagnostic& d = diags.Report(DiagCode::kUnknownProfile, project.cell.controller_loc,
-                                 "unknown controller profile " + Quote(profile) + " (profiles: " + Join(names, ", ") + ")" +
+                                 "unknown controller profile " + Quote(profile) +
+                                     " (profiles: " + Join(names, ", ") + ")" +
                                      (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
     if (!guess.empty()) d.fix = FixHint{project.cell.controller_loc, guess};
     ok = false;
@@ -37,8 +39,10 @@ bool CheckProgram(const model::Project& project, const ResolveOptions& options, 
       std::vector<std::string> names;
       for (const auto& s : project.skills) names.push_back(s.name);
       std::string guess = ClosestMatch(t.skill, names);
-      Diagnostic& d = diags.Report(DiagCode::kUnknownSkill, t.skill_loc, "task " + Quote(t.name) + " names unknown skill " + Quote(t.skill) +
-                                                                             (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+      Diagnostic& d =
+          diags.Report(DiagCode::kUnknownSkill, t.skill_loc,
+                       "task " + Quote(t.name) + " names unknown skill " + Quote(t.skill) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
       if (!guess.empty()) d.fix = FixHint{t.skill_loc, guess};
       ok = false;
     }
@@ -53,14 +57,16 @@ model::ResolvedProgram ResolveProgram(const model::Project& project,
   if (project.workflow) {
     // Pending instances keep pointers to their frame until ResolveInstance below, so every
     // frame, the main one included, is owned by the resolver rather than by a local.
-    const resolver::Frame& main = resolver::NewFrame(s, resolver::Frame{&*project.workflow, "", "", nullptr, nullptr});
+    const resolver::Frame& main =
+        resolver::NewFrame(s, resolver::Frame{&*project.workflow, "", "", nullptr, nullptr});
     resolver::DeclareFlow(s, main);
     resolver::Expand(s, main);
     s.flat.present = true;
     s.flat.initial = resolver::EntryOf(s, main);
     resolver::Flatten(s, main);
   } else {
-    for (const model::Task& t : project.tasks) resolver::Instantiate(s, nullptr, nullptr, &t, t.name);
+    for (const model::Task& t : project.tasks)
+      resolver::Instantiate(s, nullptr, nullptr, &t, t.name);
   }
   // Writers make flow parameters run-time values; resolve readers afterwards.
   for (resolver::Pending& p : s.pending) resolver::ResolveInstance(s, p);

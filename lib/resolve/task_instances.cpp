@@ -48,9 +48,9 @@ void Instantiate(ResolverState& s, const Frame* f, const model::WorkflowNode* no
   }
   p.instance.skill = skill;
   p.placed = s.placed;
-  if (task && (task->type == model::TaskType::kInsert || task->type == model::TaskType::kPlace ||
-               task->type == model::TaskType::kPickAndPlace ||
-               task->type == model::TaskType::kScrew)) {
+  if (task &&
+      (task->type == model::TaskType::kInsert || task->type == model::TaskType::kPlace ||
+       task->type == model::TaskType::kPickAndPlace || task->type == model::TaskType::kScrew)) {
     s.placed.insert(task->moving.part);
   }
   if (skill.empty()) {
