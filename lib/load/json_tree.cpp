@@ -27,7 +27,8 @@ class JsonTreeBuilder {
         file_(file),
         text_(sources.contents(file)),
         diags_(diags),
-        limits_(limits) {}
+        limits_(limits),
+        scratch_(kMaxDepth + 2) {}
 
   std::optional<Node> Build() {
     if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;  // UTF-8 byte order mark
@@ -148,6 +149,11 @@ class JsonTreeBuilder {
       ++pos_;
       return true;
     }
+    // Members collect in this depth's scratch lists (their capacity is kept from sibling to
+    // sibling), then move into vectors of the exact size: fewer allocations, less memory.
+    Scratch& members = scratch_[depth];
+    members.keys.clear();
+    members.values.clear();
     // Small objects (the common case) look keys up linearly; large ones through a map.
     std::unordered_map<std::string, size_t> seen;
     size_t path_size = path->size();
@@ -173,14 +179,14 @@ class JsonTreeBuilder {
       Node value;
       if (!Value(&value, path, depth + 1)) return false;
       path->resize(path_size);
-      size_t first = FindKey(*out, key.scalar, &seen);
+      size_t first = FindKey(members.keys, key.scalar, &seen);
       if (first == kNotFound) {
-        out->keys.push_back(std::move(key));
-        out->items.push_back(std::move(value));
+        members.keys.push_back(std::move(key));
+        members.values.push_back(std::move(value));
       } else {
         Diagnostic& d =
             diags_.Report(DiagCode::kDuplicateKey, key.loc, "duplicate key " + Quote(key.scalar));
-        d.notes.push_back({out->keys[first].loc, "first given here"});
+        d.notes.push_back({members.keys[first].loc, "first given here"});
       }
       SkipSpace();
       if (Peek() == ',') {
@@ -192,23 +198,31 @@ class JsonTreeBuilder {
         return Fail(pos_, 1, "expected ',' or '}' after a member, not " + Describe(pos_));
       }
       ++pos_;
+      TakeInto(&members.keys, &out->keys);
+      TakeInto(&members.values, &out->items);
       return true;
     }
+  }
+
+  static void TakeInto(std::vector<Node>* from, std::vector<Node>* to) {
+    to->reserve(from->size());
+    for (Node& n : *from) to->push_back(std::move(n));
+    from->clear();
   }
 
   static constexpr size_t kNotFound = static_cast<size_t>(-1);
   static constexpr size_t kLinearKeys = 16;
 
   // The index of an earlier key equal to \p key, or kNotFound (and \p key is remembered).
-  static size_t FindKey(const Node& object, const std::string& key,
+  static size_t FindKey(const std::vector<Node>& keys, const std::string& key,
                         std::unordered_map<std::string, size_t>* seen) {
-    size_t count = object.keys.size();
+    size_t count = keys.size();
     if (count < kLinearKeys) {
       for (size_t i = 0; i < count; ++i) {
-        if (object.keys[i].scalar == key) return i;
+        if (keys[i].scalar == key) return i;
       }
       if (count + 1 == kLinearKeys) {
-        for (size_t i = 0; i < count; ++i) seen->emplace(object.keys[i].scalar, i);
+        for (size_t i = 0; i < count; ++i) seen->emplace(keys[i].scalar, i);
         seen->emplace(key, count);
       }
       return kNotFound;
@@ -225,13 +239,17 @@ class JsonTreeBuilder {
       ++pos_;
       return true;
     }
+    std::vector<Node>& items = scratch_[depth].values;
+    items.clear();
     size_t path_size = path->size();
     while (true) {
       if (Peek() == ']')
         return Fail(pos_, 1, "expected a value after ',' (JSON has no trailing comma)");
       path->push_back('/');
-      *path += std::to_string(out->items.size());
-      if (!Value(&out->items.emplace_back(), path, depth + 1)) return false;
+      *path += std::to_string(items.size());
+      Node item;
+      if (!Value(&item, path, depth + 1)) return false;
+      items.push_back(std::move(item));
       path->resize(path_size);
       SkipSpace();
       if (Peek() == ',') {
@@ -243,6 +261,7 @@ class JsonTreeBuilder {
         return Fail(pos_, 1, "expected ',' or ']' after an element, not " + Describe(pos_));
       }
       ++pos_;
+      TakeInto(&items, &out->items);
       return true;
     }
   }
@@ -397,11 +416,18 @@ class JsonTreeBuilder {
   }
   char Peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
 
+  // Line breaks occur only here (a string may not hold one raw), so lines are counted here
+  // and a node's line and column cost nothing: \r\n, \n and a lone \r end a line, as in
+  // SourceManager.
   void SkipSpace() {
     while (pos_ < text_.size()) {
       char c = text_[pos_];
       if (c != ' ' && c != '\n' && c != '\r' && c != '\t') break;
       ++pos_;
+      if (c == '\n' || (c == '\r' && Peek() != '\n')) {
+        ++line_;
+        line_start_ = pos_;
+      }
     }
   }
 
@@ -409,7 +435,12 @@ class JsonTreeBuilder {
     SourceLoc loc;
     loc.file = file_;
     loc.path = path.empty() ? "/" : path;
-    sources_.OffsetToLineColumn(file_, offset, &loc.line, &loc.column);
+    if (offset >= line_start_) {
+      loc.line = line_;
+      loc.column = static_cast<uint32_t>(offset - line_start_ + 1);
+    } else {
+      sources_.OffsetToLineColumn(file_, offset, &loc.line, &loc.column);
+    }
     loc.length = length;
     return loc;
   }
@@ -429,6 +460,12 @@ class JsonTreeBuilder {
   const DocumentLimits& limits_;
   size_t pos_ = 0;
   size_t nodes_ = 0;
+  uint32_t line_ = 1;
+  size_t line_start_ = 0;
+  struct Scratch {
+    std::vector<Node> keys, values;
+  };
+  std::vector<Scratch> scratch_;  // one per depth
 };
 
 }  // namespace
