@@ -5,7 +5,7 @@ seeded) against NetworkX's two Bellman–Ford passes (from the origin on G and o
 
 tcc is timed as a whole process (read, parse, solve, print); NetworkX only for the two
 passes, after the graphs are built. Both must give the same earliest and latest times.
-Targets: tcc under 1 s, and at least 20x faster than NetworkX."""
+Targets (issue 11): tcc under 50 ms whole process, and at least 20x faster than NetworkX."""
 
 import argparse
 import json
@@ -90,8 +90,8 @@ def main():
     ]
     print(table(rows, ["", "median ms", "min ms", "peak RSS MiB"]))
     print(f"speedup {speedup:.0f}x; answers differ at {mismatches} of {2 * len(stn['events'])} times")
-    ok = mismatches == 0 and r["median_s"] < 1.0 and speedup >= 20
-    print("targets (same answers, < 1 s, >= 20x):", "met" if ok else "MISSED")
+    ok = mismatches == 0 and r["median_s"] < 0.05 and speedup >= 20
+    print("targets (same answers, < 50 ms, >= 20x):", "met" if ok else "MISSED")
     return 0 if ok else 1
 
 
