@@ -233,6 +233,15 @@ class Checker {
       CheckFsm(task, *s.fsm, scope);
       return;
     }
+    if (s.kind == State::Kind::kDecision || s.kind == State::Kind::kCommand) {
+      // The bundle may hold them (tcc writes what the skill says); this runner has no
+      // executor for them yet, and says so before anything moves.
+      r_.Report(r_.style().invalid, s.loc,
+                "state " + Quote(s.name) + " is a " + std::string(StateKindName(s.kind)) +
+                    " state; tcc-run does not execute " + std::string(StateKindName(s.kind)) +
+                    " states inside a skill yet");
+      return;
+    }
     if (s.kind != State::Kind::kSkill) return;
     const SkillInfo* info = FindAtomicSkill(s.skill);
     if (!info) {

@@ -6,56 +6,6 @@
 
 namespace tcc::runtime {
 
-namespace {
-
-template <typename T>
-const T* FindByName(const std::vector<T>& items, std::string_view name) {
-  for (const T& t : items) {
-    if (t.name == name) return &t;
-  }
-  return nullptr;
-}
-
-}  // namespace
-
-const State* Fsm::FindState(std::string_view name) const { return FindByName(states, name); }
-const Transition* Fsm::FindTransition(std::string_view from, std::string_view on) const {
-  for (const Transition& t : transitions) {
-    if (t.from == from && t.on == on) return &t;
-  }
-  return nullptr;
-}
-const Param* Task::FindParam(std::string_view name) const { return FindByName(params, name); }
-const WorkflowNode* Workflow::FindNode(std::string_view name) const { return FindByName(nodes, name); }
-const Part* Bundle::FindPart(std::string_view name) const { return FindByName(parts, name); }
-const Task* Bundle::FindTask(std::string_view name) const { return FindByName(tasks, name); }
-const Tool* Bundle::FindTool(std::string_view name) const { return FindByName(tools, name); }
-const Param* Bundle::FindFlow(std::string_view name) const { return FindByName(flow, name); }
-
-std::string_view MonitorKindName(Monitor::Kind kind) {
-  switch (kind) {
-    case Monitor::Kind::kReached: return "reached";
-    case Monitor::Kind::kForceAbove: return "force_above";
-    case Monitor::Kind::kTorqueAbove: return "torque_above";
-    case Monitor::Kind::kDepthReached: return "depth_reached";
-    case Monitor::Kind::kTimeout: return "timeout";
-    case Monitor::Kind::kCollision: return "collision";
-    case Monitor::Kind::kGripper: return "gripper";
-    case Monitor::Kind::kCondition: return "condition";
-  }
-  return "?";
-}
-
-std::string_view StateKindName(State::Kind kind) {
-  switch (kind) {
-    case State::Kind::kSkill: return "skill";
-    case State::Kind::kDialog: return "dialog";
-    case State::Kind::kFinal: return "final";
-    case State::Kind::kBlock: return "block";
-  }
-  return "?";
-}
-
 void BundleReader::Top(const Node& root, Bundle* b) {
   ObjReader o(r_, root,
               {"$schema", "bundle", "name", "source_hash", "controller", "parts", "tools", "agents",
@@ -84,10 +34,10 @@ void BundleReader::Top(const Node& root, Bundle* b) {
   if (const Node* n = o.Get("tools"); n && r_.ExpectSequence(*n)) {
     for (const Node& item : n->items) Tool(item, &b->tools.emplace_back());
   }
-  if (const Node* n = o.Get("agents")) r_.ExpectSequence(*n);
-  if (const Node* n = o.Get("schedule"); n && !n->is_mapping()) {
-    r_.Report(r_.style().wrong_type, *n, "expected an object, not " + WithArticle(n->KindName()));
+  if (const Node* n = o.Get("agents"); n && r_.ExpectSequence(*n)) {
+    for (const Node& item : n->items) Agent(item, &b->agents.emplace_back());
   }
+  if (const Node* n = o.Get("schedule")) Schedule(*n, b);
   if (const Node* n = o.Get("flow")) {
     ObjReader f(r_, *n, {"params"});
     if (const Node* ps = f.Get("params"); ps && r_.ExpectSequence(*ps)) {
@@ -105,7 +55,68 @@ void BundleReader::Controller(const Node& n, Bundle* b) const {
   ObjReader o(r_, n, {"profile", "implements", "commands"});
   if (const Node* p = o.Get("profile")) r_.String(*p, &b->controller_profile);
   if (const Node* i = o.Get("implements")) r_.StringList(*i, &b->implements);
-  if (const Node* c = o.Get("commands")) r_.ExpectSequence(*c);
+  if (const Node* c = o.Get("commands"); c && r_.ExpectSequence(*c)) {
+    for (const Node& item : c->items) {
+      ObjReader co(r_, item, {"name", "returns", "args"});
+      if (!co.ok()) continue;
+      bundle::Command& command = b->commands.emplace_back();
+      if (const Node* v = co.Required("name")) r_.Name(*v, &command.name);
+      if (const Node* v = co.Get("returns")) r_.String(*v, &command.returns);
+      if (const Node* v = co.Get("args"); v && r_.ExpectSequence(*v)) {
+        for (const Node& arg : v->items) {
+          ObjReader ao(r_, arg, {"name", "type", "length", "out"});
+          if (!ao.ok()) continue;
+          bundle::CommandArg& a = command.args.emplace_back();
+          double length = 1;
+          if (const Node* x = ao.Required("name")) r_.Name(*x, &a.name);
+          if (const Node* x = ao.Get("type")) r_.String(*x, &a.type);
+          if (const Node* x = ao.Get("length"); x && r_.Number(*x, &length))
+            a.length = static_cast<int>(length);
+          if (const Node* x = ao.Get("out")) r_.Bool(*x, &a.out);
+        }
+      }
+    }
+  }
+}
+
+void BundleReader::Agent(const Node& n, bundle::Agent* a) const {
+  ObjReader o(r_, n, {"name", "kind", "can"});
+  if (!o.ok()) return;
+  a->loc = n.loc;
+  if (const Node* v = o.Required("name")) r_.Name(*v, &a->name);
+  if (const Node* v = o.Get("kind");
+      v && r_.String(*v, &a->kind) && a->kind != "robot" && a->kind != "human") {
+    r_.Report(r_.style().invalid, *v, "unknown agent kind " + Quote(a->kind) + "; robot or human");
+  }
+  if (const Node* v = o.Get("can")) r_.StringList(*v, &a->can);
+}
+
+// The plan's time windows: [lo, hi] pairs in seconds (informative; the runner does not wait).
+void BundleReader::Schedule(const Node& n, Bundle* b) const {
+  ObjReader o(r_, n, {"makespan", "steps"});
+  if (!o.ok()) return;
+  bundle::Schedule& s = b->schedule.emplace();
+  if (const Node* v = o.Get("makespan")) r_.Number(*v, &s.makespan);
+  auto window = [&](const Node* v, double* lo, double* hi) {
+    if (!v || !r_.ExpectSequence(*v)) return;
+    if (v->size() != 2) {
+      r_.Report(r_.style().invalid, *v, "expected [earliest, latest] in seconds");
+      return;
+    }
+    r_.Number(v->items[0], lo);
+    r_.Number(v->items[1], hi);
+  };
+  if (const Node* v = o.Get("steps"); v && r_.ExpectSequence(*v)) {
+    for (const Node& item : v->items) {
+      ObjReader so(r_, item, {"task", "agent", "start", "end"});
+      if (!so.ok()) continue;
+      bundle::ScheduleStep& step = s.steps.emplace_back();
+      if (const Node* x = so.Required("task")) r_.String(*x, &step.task);
+      if (const Node* x = so.Get("agent")) r_.String(*x, &step.agent);
+      window(so.Get("start"), &step.start_lo, &step.start_hi);
+      window(so.Get("end"), &step.end_lo, &step.end_hi);
+    }
+  }
 }
 
 void BundleReader::Part(const Node& n, runtime::Part* p) const {
@@ -363,6 +374,7 @@ bool BundleReader::Param(const Node& n, runtime::Param* p) const {
   if (const Node* v = o.Get("teach")) r_.Bool(*v, &p->teach);
   if (const Node* v = o.Get("hidden")) r_.Bool(*v, &p->hidden);
   if (const Node* v = o.Get("binding")) r_.Name(*v, &p->binding);
+  if (const Node* v = o.Get("output")) r_.Bool(*v, &p->output);
   const Node* value = o.Get("value");
   const Node* expr = o.Get("expr");
   if (value && expr) {

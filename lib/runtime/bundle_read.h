@@ -24,6 +24,8 @@ class BundleReader {
   void Tool(const Node& n, runtime::Tool* out) const;
   void Robot(const Node& n, runtime::Robot* out) const;
   void Controller(const Node& n, Bundle* b) const;
+  void Agent(const Node& n, bundle::Agent* out) const;
+  void Schedule(const Node& n, Bundle* b) const;
   void Workflow(const Node& n, runtime::Workflow* out) const;
   void WorkflowNode(const Node& n, runtime::WorkflowNode* out) const;
   void State(const Node& n, runtime::State* out, int depth) const;

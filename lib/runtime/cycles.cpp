@@ -142,13 +142,16 @@ bool Executor::MonitorFires(const Monitor& m, const Level& level) {
     return std::abs(v.dot(level.task_frame.rotation * *m.axis));
   };
   switch (m.kind) {
-    case Monitor::Kind::kReached: return s.goal_distance >= 0 && s.goal_distance <= m.tolerance && !s.moving;
-    case Monitor::Kind::kForceAbove: return s.wrench_valid && along(s.force) >= m.threshold;
-    case Monitor::Kind::kTorqueAbove: return s.wrench_valid && along(s.torque) >= m.threshold;
+    case Monitor::Kind::kReached:
+      return s.goal_distance >= 0 && s.goal_distance <= m.Tolerance() && !s.moving;
+    case Monitor::Kind::kForceAbove:
+      return s.wrench_valid && along(s.force) >= std::abs(m.threshold);
+    case Monitor::Kind::kTorqueAbove:
+      return s.wrench_valid && along(s.torque) >= std::abs(m.threshold);
     case Monitor::Kind::kDepthReached: {
       model::Vec3 d = s.tcp.position - level.entry_position;
       double travelled = m.axis ? d.dot(level.task_frame.rotation * *m.axis) : d.norm();
-      return travelled >= m.depth - m.tolerance;
+      return travelled >= m.depth - m.Tolerance();
     }
     case Monitor::Kind::kTimeout: return now() - level.entered >= m.seconds - 1e-9;
     case Monitor::Kind::kCollision: return s.collision;

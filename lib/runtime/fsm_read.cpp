@@ -40,7 +40,8 @@ void BundleReader::Fsm(const Node& n, runtime::Fsm* f, int depth) const {
 void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
   ObjReader o(r_, n,
               {"name", "kind", "skill", "config", "monitors", "outcome", "dialog", "exit",
-               "preconditions", "postconditions", "fsm", "description"});
+               "preconditions", "postconditions", "fsm", "description", "model_actions", "command",
+               "args", "condition", "then", "else"});
   if (!o.ok()) return;
   s->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &s->name);
@@ -65,9 +66,35 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
     } else if (const Node* v = o.Required("fsm")) {
       Fsm(*v, s->fsm.get(), depth + 1);
     }
+  } else if (kind == "decision") {
+    // Written by tcc for skills that branch; bundle_check.cpp says the runner cannot run them.
+    s->kind = State::Kind::kDecision;
+    if (const Node* v = o.Required("condition")) r_.String(*v, &s->condition);
+    if (const Node* v = o.Get("then")) r_.Name(*v, &s->then);
+    if (const Node* v = o.Get("else")) r_.Name(*v, &s->otherwise);
+  } else if (kind == "command") {
+    s->kind = State::Kind::kCommand;
+    if (const Node* v = o.Required("command")) r_.Name(*v, &s->command);
+    if (const Node* v = o.Get("args")) Config(*v, &s->config);
   } else if (kind_node) {
     r_.Report(r_.style().invalid, *kind_node,
-              "unknown state kind " + Quote(kind) + "; one of skill, dialog, final, block");
+              "unknown state kind " + Quote(kind) +
+                  "; one of skill, dialog, final, block, decision, command");
+  }
+  if (const Node* v = o.Get("model_actions"); v && r_.ExpectSequence(*v)) {
+    for (const Node& item : v->items) {
+      ObjReader a(r_, item, {"action", "model"});
+      if (!a.ok()) continue;
+      bundle::ModelAction action;
+      if (const Node* x = a.Required("action"); x && r_.String(*x, &action.action) &&
+                                                action.action != "attach" &&
+                                                action.action != "detach") {
+        r_.Report(r_.style().invalid, *x,
+                  "unknown model action " + Quote(action.action) + "; attach or detach");
+      }
+      if (const Node* x = a.Required("model")) r_.String(*x, &action.model);
+      s->model_actions.push_back(std::move(action));
+    }
   }
   if (const Node* v = o.Get("config")) Config(*v, &s->config);
   if (const Node* v = o.Get("monitors"); v && r_.ExpectSequence(*v)) {
@@ -129,30 +156,32 @@ void BundleReader::Monitor(const Node& n, runtime::Monitor* m) const {
       r_.Report(r_.style().invalid, *v, std::string(key) + " must be positive");
     }
   };
+  double number = 0;
   if (const Node* v = o.Get("axis")) {
     model::Vec3 axis;
     if (r_.Direction(*v, &axis)) m->axis = axis;
   }
   switch (m->kind) {
     case Monitor::Kind::kReached:
-      m->tolerance = 1e-4;
-      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &m->tolerance) && m->tolerance <= 0) {
-        r_.Report(r_.style().invalid, *v, "tolerance must be positive");
+      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &number)) {
+        m->tolerance = number;
+        if (number <= 0) r_.Report(r_.style().invalid, *v, "tolerance must be positive");
       }
       break;
     case Monitor::Kind::kForceAbove:
     case Monitor::Kind::kTorqueAbove:
+      // Kept as written; the runner compares magnitudes.
       if (const Node* v = o.Required("threshold"); v && r_.Number(*v, &m->threshold)) {
-        m->threshold = std::abs(m->threshold);
         if (m->threshold == 0) r_.Report(r_.style().invalid, *v, "threshold must not be zero");
       }
       break;
     case Monitor::Kind::kDepthReached:
       positive("depth", &m->depth);
-      // A guarded approach stops on contact a little inside the fit: the depth counts from there.
-      m->tolerance = kDepthTolerance;
-      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &m->tolerance) && m->tolerance < 0) {
-        r_.Report(r_.style().invalid, *v, "tolerance cannot be negative");
+      // A guarded approach stops on contact a little inside the fit: the depth counts from
+      // there, within Monitor::Tolerance() (kDepthTolerance unless given).
+      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &number)) {
+        m->tolerance = number;
+        if (number < 0) r_.Report(r_.style().invalid, *v, "tolerance cannot be negative");
       }
       break;
     case Monitor::Kind::kTimeout: positive("seconds", &m->seconds); break;
@@ -209,8 +238,12 @@ void BundleReader::Calls(const Node& n, std::vector<Call>* out) const {
           continue;
         }
         a.text = v.scalar;
+        bool flag = false;
         if (!v.quoted && model::ScalarToDouble(v, &d)) {
           a.is_number = r_.Number(v, &a.number);
+          if (a.is_number) a.kind = CallArg::Kind::kNumber;
+        } else if (!v.quoted && model::ScalarToBool(v, &flag)) {
+          a.kind = CallArg::Kind::kBool;
         }
         c.args[args->keys[i].scalar] = a;
       }
