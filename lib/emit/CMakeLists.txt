@@ -1,7 +1,7 @@
 # lib/emit: writers of tcc's outputs (resolved programs, bundles, URScript, DOT, glTF; graphs as
 # JSON node-link and DOT; parameter reports; fuzzy FLL and FLD; STN solutions; anchorings).
 tcc_add_library(emit
-  SOURCES assembly_graphs.cpp bundle_writer.cpp fsm_dot.cpp fuzzy_writer.cpp gantt_svg.cpp gltf_writer.cpp
+  SOURCES assembly_graphs.cpp bundle_build.cpp bundle_writer.cpp fsm_dot.cpp fuzzy_writer.cpp gantt_svg.cpp gltf_writer.cpp
           infer_writer.cpp number_text.cpp report_writer.cpp resolved_writer.cpp
           schedule_writer.cpp skill_yaml.cpp svg_graph.cpp task_geometry_writer.cpp teaching_writer.cpp
           urscript_writer.cpp values.cpp yaml_out.cpp

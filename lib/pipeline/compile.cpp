@@ -8,6 +8,7 @@
 #include "tcc/emit/report_writer.h"
 #include "tcc/emit/schedule.h"
 #include "tcc/emit/urscript_writer.h"
+#include "tcc/geometry/feature_cylinders.h"
 #include "tcc/pipeline/anchor.h"
 #include "tcc/pipeline/resolve.h"
 #include "tcc/plan/anchor.h"
@@ -62,6 +63,11 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
   in.profile = resolve::SelectedProfile(*project, ro);
   in.source_hash = emit::SourceHash(sources, project->entry_path);
   if (schedule) emit::AddSchedule(*schedule, program, in);
+  for (const model::Part& part : project->parts) {
+    const model::Mesh* mesh =
+        part.mesh && part.mesh->mesh_index >= 0 ? &project->meshes[part.mesh->mesh_index] : nullptr;
+    in.cylinders[part.name] = geometry::FeatureCylinders(part, mesh);
+  }
   emit::BundleOutput bundle = emit::WriteBundle(in, diags);
   if (diags.has_errors()) return result;
 

@@ -1,53 +1,24 @@
-// The skill bundle v1 (spec/bundle.md): everything tcc-run needs, deterministic.
+// bundle.json: the one writer of the bundle model (tcc/model/bundle.h). The runner's reader
+// (lib/runtime) reads exactly this back; tests write, read and write again every example.
 #pragma once
 
-#include <map>
 #include <string>
 #include <vector>
 
-#include "tcc/model/project.h"
-#include "tcc/model/resolved.h"
-#include "tcc/support/diagnostic_engine.h"
+#include "tcc/emit/bundle_build.h"
+#include "tcc/model/bundle.h"
 
 namespace tcc::emit {
 
-/// A planned step, for the bundle's `schedule`.
-struct ScheduleStep {
-  std::string task;  // instance path
-  std::string agent;
-  double start_lo = 0, start_hi = 0, end_lo = 0, end_hi = 0;  // seconds
-};
-
-struct BundleInput {
-  const model::Project* project = nullptr;
-  const model::ResolvedProgram* program = nullptr;
-  std::string profile;
-  /// Instance paths in the order they run (used when the project gives no workflow).
-  std::vector<std::string> order;
-  std::string source_hash;  // "sha256:<hex>"
-  bool has_schedule = false;
-  double makespan = 0;
-  std::vector<ScheduleStep> schedule;
-  /// Per task (by name): agent chosen by the plan, overriding the task's own `agent:`.
-  std::map<std::string, std::string> agents;
-};
-
-struct BundleFile {
-  std::string path;  // relative to the bundle's folder, '/'-separated
-  std::string contents;
-};
+/// The bundle as JSON text: keys sorted, one-space indentation, numbers tidied (emit::Clean).
+std::string WriteBundleJson(const bundle::Bundle& bundle);
 
 struct BundleOutput {
   std::string json;               // bundle.json
   std::vector<BundleFile> files;  // meshes next to it
 };
 
-/// Builds the bundle. Problems a runner could not live with (a state whose configuration
-/// cannot be computed) are reported (TCC11xx) and leave the bundle incomplete.
+/// BuildBundle, then WriteBundleJson.
 BundleOutput WriteBundle(const BundleInput& input, DiagnosticEngine& diags);
-
-/// A binary STL of \p mesh (metres, part frame), with a fixed header so that it is
-/// byte-identical from run to run.
-std::string WriteBinaryStl(const model::Mesh& mesh, const std::string& name);
 
 }  // namespace tcc::emit

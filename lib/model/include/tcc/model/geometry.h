@@ -21,6 +21,17 @@ struct Cylinder {
   double lo = 0, hi = 0;      // axial extent, as offsets along `axis` from `point` (m)
 };
 
+/// A cylindrical feature along its own frame's z axis, in that frame, and which side of it
+/// the part's material is on (lib/geometry decides; the bundle's `cylinders` carry it to
+/// the simulator's analytic peg/hole contact).
+struct FeatureCylinder {
+  std::string feature;
+  double radius = 0;
+  double z_min = 0, z_max = 0;                                        // m, along the frame's z
+  enum class Side { kUnknown, kShaft, kHole } side = Side::kUnknown;  // unknown: open mesh
+  bool blind = false;  // holes: material closes the z_max end
+};
+
 /// One assembly direction to try for a task.
 struct DirectionCandidate {
   /// Unit motion of the moving part while it is assembled, in the cell frame (the removal
