@@ -19,7 +19,6 @@ tcc_unit_test(support
   unit/support/render_test.cpp
   unit/support/strings_test.cpp
   unit/support/text_out_test.cpp)
-target_link_libraries(tcc_support_tests PRIVATE nlohmann_json::nlohmann_json)  # the oracle
 tcc_unit_test(model
   unit/model/units_test.cpp
   unit/model/node_test.cpp
@@ -99,6 +98,7 @@ set_tests_properties("teaching: round trip of the plugin's files" PROPERTIES SKI
 set_tests_properties("schema: examples validate" "cli: exit codes and help" PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 tcc_unit_test(runtime
   unit/runtime/bundle_test.cpp
+  unit/runtime/bundle_roundtrip_test.cpp
   unit/runtime/semantics_test.cpp
   unit/runtime/sim_test.cpp
   unit/runtime/trace_test.cpp)
