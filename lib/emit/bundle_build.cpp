@@ -69,7 +69,7 @@ BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const S
         IsIdentifier(text.text) && !text.quoted ? symbols.Lookup()(text.text) : nullptr;
     if (!s || s->type.kind != model::ValueKind::kString) return Constant(Value::String(text.text));
   }
-  std::unique_ptr<model::Expr> e = model::ParseExpr(text, diags);
+  std::unique_ptr<model::Expr> e = model::ParsedExpr(text, diags);
   if (!e) return BValue{};
   model::CheckOptions o;
   o.dialect = dialect;
@@ -393,7 +393,7 @@ class TaskFsmBuilder {
                              config_symbols, model::Dialect::kTcc, quiet, Quote(a.name));
       if (!v.constant && v.expr_text.empty()) {
         // Not a scalar: vectors and strings.
-        if (auto e = model::ParseExpr(a.value, quiet)) {
+        if (auto e = model::ParsedExpr(a.value, quiet)) {
           model::CheckOptions o;
           model::CheckExpr(*e, a.value, config_symbols.Lookup(), o, quiet);
           if (auto val = model::FoldExpr(e, config_symbols.Lookup(), model::Dialect::kTcc)) {

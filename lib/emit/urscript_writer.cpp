@@ -332,7 +332,7 @@ class ProgramWriter {
       return Literal(Value::String(text->text));
     }
     DiagnosticEngine quiet;  // checked before
-    auto e = model::ParseExpr(*text, quiet);
+    auto e = model::ParsedExpr(*text, quiet);
     if (!e) return "0";
     std::map<std::string, model::Symbol> symbols;
     for (const auto& p : inst.params) {

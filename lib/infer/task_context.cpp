@@ -264,7 +264,7 @@ class ContextBuilder {
       e->value = *text.literal;
       e->type = text.literal->type;
     } else {
-      e = model::ParseExpr(text, diags_);
+      e = model::ParsedExpr(text, diags_);
       if (e) {
         model::CheckOptions o;
         for (const auto& [n, t] : ContextTypes()) o.known_names.push_back(n);

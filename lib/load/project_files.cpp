@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "tcc/load/document.h"
+#include "tcc/load/expressions.h"
 #include "tcc/support/embedded_file.h"
 #include "tcc/support/strings.h"
 
@@ -256,6 +257,7 @@ std::optional<model::Project> LoadProject(const std::string& entry_path, const L
   if (options.load_prelude) loader::LoadPrelude(s);
   loader::ResolveReferences(s);
   ResolveAnchoring(s.project, diags);
+  ParseExpressions(s.project);
   return std::move(s.project);
 }
 

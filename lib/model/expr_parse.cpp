@@ -349,6 +349,25 @@ std::unique_ptr<Expr> ParseExpr(const ExprText& text, DiagnosticEngine& diags) {
   return p.Parse();
 }
 
+void ParseInto(ExprText* text) {
+  auto parsed = std::make_shared<ParsedText>();
+  DiagnosticEngine errors;
+  parsed->tree = ParseExpr(*text, errors);
+  parsed->errors = errors.Sorted();
+  text->parsed = std::move(parsed);
+}
+
+std::unique_ptr<Expr> ParsedExpr(const ExprText& text, DiagnosticEngine& diags) {
+  if (!text.parsed) return ParseExpr(text, diags);  // not from lib/load: tests, the runner
+  if (text.parsed->tree) return text.parsed->tree->Clone();
+  for (const Diagnostic& d : text.parsed->errors) {
+    Diagnostic& again = diags.Report(d.severity, d.code, d.loc, d.message);
+    again.notes = d.notes;
+    again.fix = d.fix;
+  }
+  return nullptr;
+}
+
 std::unique_ptr<Expr> Expr::Clone() const {
   auto e = std::make_unique<Expr>();
   e->kind = kind;

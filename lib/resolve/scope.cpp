@@ -55,7 +55,7 @@ std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& s
     e->type = e->value.type;
     return e;
   } else {
-    e = model::ParseExpr(text, diags);
+    e = model::ParsedExpr(text, diags);
     if (!e) return nullptr;
     model::CheckOptions o;
     o.dialect = dialect;

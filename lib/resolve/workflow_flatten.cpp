@@ -71,7 +71,7 @@ std::string FlatTarget(const ResolverState& s, const Frame& f, const std::string
 // Flow parameters inside a sub-workflow are named by their path in the bundle.
 std::string RenameCondition(const ResolverState& s, const Frame& f, const model::ExprText& text) {
   DiagnosticEngine quiet;  // checked with the workflow already
-  auto e = model::ParseExpr(text, quiet);
+  auto e = model::ParsedExpr(text, quiet);
   if (!e) return text.text;
   std::function<void(model::Expr&)> rename = [&](model::Expr& x) {
     if (x.kind == model::Expr::Kind::kVariable && x.name != "_RESULT") {

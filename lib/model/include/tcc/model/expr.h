@@ -8,9 +8,13 @@
 #include <vector>
 
 #include "tcc/model/value.h"
+#include "tcc/support/diagnostic.h"
 #include "tcc/support/source_loc.h"
 
 namespace tcc::model {
+
+struct Expr;
+struct ParsedText;
 
 /// An expression as written: its text and where the text starts (the YAML scalar). Values
 /// written as YAML structure (a pose mapping) arrive already evaluated in `literal`, with
@@ -20,6 +24,9 @@ struct ExprText {
   SourceLoc loc;
   std::optional<Value> literal;
   bool quoted = false;  // written as a quoted YAML string: a string where strings are expected
+  /// The text parsed once, by lib/load (load::ParseExpressions), with what the parser said;
+  /// stages take the tree with ParsedExpr (expr_lang.h) and never parse again.
+  std::shared_ptr<const ParsedText> parsed;
   bool empty() const { return text.empty() && !literal; }
 };
 
@@ -42,6 +49,14 @@ struct Expr {
   std::unique_ptr<Expr> Clone() const;
   /// Prints the expression back in tcc syntax (canonical spacing).
   std::string ToString() const;
+};
+
+/// The parser's result for one ExprText: the tree, or the syntax errors it reported. Whether
+/// they are errors depends on where the text is used (a string parameter takes any text), so
+/// they are kept and reported by the stage that needs the expression.
+struct ParsedText {
+  std::unique_ptr<Expr> tree;
+  std::vector<Diagnostic> errors;
 };
 
 }  // namespace tcc::model

@@ -25,6 +25,15 @@ enum class Dialect { kTcc, kTeaching };
 /// yield nullptr.
 std::unique_ptr<Expr> ParseExpr(const ExprText& text, DiagnosticEngine& diags);
 
+/// The tree lib/load parsed for \p text (a copy each stage may type and fold), or nullptr after
+/// reporting the syntax errors the parser found. Texts load did not parse (tests, the runner's
+/// own) are parsed here.
+std::unique_ptr<Expr> ParsedExpr(const ExprText& text, DiagnosticEngine& diags);
+
+/// Parses \p text into text.parsed, keeping the parser's diagnostics (lib/load calls this once
+/// per expression).
+void ParseInto(ExprText* text);
+
 /// What a name means while checking and folding.
 struct Symbol {
   Type type;
