@@ -71,6 +71,23 @@ TEST_CASE("bundle: schema-level problems name the JSON pointer", "[runtime][bund
   CHECK(k.diags.front().loc.line > 0);  // located in the file
 }
 
+TEST_CASE("bundle: decision and command states are read, and refused before anything runs",
+          "[runtime][bundle]") {
+  Checked d = Check(Base(
+      std::string("[") + kMove + "," + kFinal +
+          R"(, {"name": "q", "kind": "decision", "condition": "true", "then": "a", "else": "done"}])",
+      R"([{"from": "a", "on": "reached", "to": "done"}])"));
+  CHECK(Has(d, DiagCode::kBundleInvalidValue,
+            "tcc-run does not execute decision states inside a skill yet"));
+  CHECK_FALSE(d.bundle);
+  Checked c = Check(
+      Base(std::string("[") + kMove + "," + kFinal +
+               R"(, {"name": "q", "kind": "command", "command": "set_digital_out", "args": {}}])",
+           R"([{"from": "a", "on": "reached", "to": "done"}])"));
+  CHECK(Has(c, DiagCode::kBundleInvalidValue,
+            "tcc-run does not execute command states inside a skill yet"));
+}
+
 TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
   std::string states = std::string("[") + kMove + "," + kFinal + "]";
   SECTION("unknown state in a transition, with a suggestion") {
