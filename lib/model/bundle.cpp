@@ -1,19 +1,11 @@
 // Lookups and names of the bundle model.
 #include "tcc/model/bundle.h"
 
+#include "find_by_name.h"
+
 namespace tcc::bundle {
 
-namespace {
-
-template <typename T>
-const T* FindByName(const std::vector<T>& items, std::string_view name) {
-  for (const T& t : items) {
-    if (t.name == name) return &t;
-  }
-  return nullptr;
-}
-
-}  // namespace
+using model::FindByName;
 
 const State* Fsm::FindState(std::string_view name) const { return FindByName(states, name); }
 const Transition* Fsm::FindTransition(std::string_view from, std::string_view on) const {

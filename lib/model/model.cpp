@@ -5,6 +5,8 @@
 #include "tcc/model/project.h"
 #include "tcc/model/task.h"
 
+#include "find_by_name.h"
+
 namespace tcc::model {
 
 std::string_view PrimitiveKindName(PrimitiveKind k) {
@@ -99,22 +101,16 @@ int Project::FindTask(std::string_view task_name) const {
 
 namespace tcc::model {
 
-namespace {
-template <typename T>
-const T* ByName(const std::vector<T>& v, std::string_view n) {
-  for (const T& x : v) {
-    if (x.name == n) return &x;
-  }
-  return nullptr;
+const AtomicSkill* Project::FindAtomicSkill(std::string_view n) const {
+  return FindByName(atomic_skills, n);
 }
-}  // namespace
-
-const AtomicSkill* Project::FindAtomicSkill(std::string_view n) const { return ByName(atomic_skills, n); }
-const ControllerProfile* Project::FindProfile(std::string_view n) const { return ByName(profiles, n); }
-const Skill* Project::FindSkill(std::string_view n) const { return ByName(skills, n); }
-const ModelMaster* Project::FindMaster(std::string_view n) const { return ByName(masters, n); }
-const Table* Project::FindTable(std::string_view n) const { return ByName(tables, n); }
-const Workflow* Project::FindWorkflow(std::string_view n) const { return ByName(workflows, n); }
+const ControllerProfile* Project::FindProfile(std::string_view n) const {
+  return FindByName(profiles, n);
+}
+const Skill* Project::FindSkill(std::string_view n) const { return FindByName(skills, n); }
+const ModelMaster* Project::FindMaster(std::string_view n) const { return FindByName(masters, n); }
+const Table* Project::FindTable(std::string_view n) const { return FindByName(tables, n); }
+const Workflow* Project::FindWorkflow(std::string_view n) const { return FindByName(workflows, n); }
 const SelectionRule* Project::FindSelection(std::string_view task_type) const {
   for (const SelectionRule& r : selection) {
     if (r.task_type == task_type) return &r;
