@@ -307,8 +307,8 @@ std::string WriteBundleJson(const bundle::Bundle& b) {
   return out.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-BundleOutput WriteBundle(const BundleInput& input, DiagnosticEngine& diags) {
-  BuiltBundle built = BuildBundle(input, diags);
+BundleOutput WriteBundle(const BundleInput& input) {
+  BuiltBundle built = BuildBundle(input);
   return {WriteBundleJson(built.bundle), std::move(built.files)};
 }
 

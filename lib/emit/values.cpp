@@ -1,19 +1,15 @@
 #include "tcc/emit/values.h"
 
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
+#include "tcc/support/number_format.h"
 #include "tcc/support/strings.h"
 
 namespace tcc::emit {
 
-double Clean(double x) {
-  if (std::abs(x) < 1e-12) return 0;
-  // Rounded to the 15 digits every output shows, so that the JSON tree holds what is printed.
-  double rounded = x;
-  ParseDecimal(FormatDouble(x), &rounded);
-  return rounded;
-}
+double Clean(double x) { return TidyNumber(x); }
 
 nlohmann::json PoseJson(const model::Pose& pose) {
   Eigen::Quaterniond q = pose.rotation.normalized();

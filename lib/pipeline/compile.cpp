@@ -68,7 +68,7 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
         part.mesh && part.mesh->mesh_index >= 0 ? &project->meshes[part.mesh->mesh_index] : nullptr;
     in.cylinders[part.name] = geometry::FeatureCylinders(part, mesh);
   }
-  emit::BundleOutput bundle = emit::WriteBundle(in, diags);
+  emit::BundleOutput bundle = emit::WriteBundle(in);
   if (diags.has_errors()) return result;
 
   OutputFolder w(options.output_dir, diags);

@@ -72,7 +72,15 @@ model::ResolvedProgram ResolveProgram(const model::Project& project,
   for (resolver::Pending& p : s.pending) resolver::ResolveInstance(s, p);
   model::ResolvedProgram out;
   out.workflow = std::move(s.flat);
-  for (resolver::Pending& p : s.pending) out.instances.push_back(std::move(p.instance));
+  // With every parameter known, the state machines' values can be checked and folded; after an
+  // error they would only repeat it (a missing torque makes its monitor non-constant too).
+  bool resolve_fsms = !diags.has_errors();
+  for (resolver::Pending& p : s.pending) {
+    if (const model::Skill* skill = resolve_fsms ? project.FindSkill(p.instance.skill) : nullptr) {
+      p.instance.fsm = resolver::ResolveTaskFsm(project, *skill, p.instance, diags);
+    }
+    out.instances.push_back(std::move(p.instance));
+  }
   for (auto& [path, f] : s.flow) {
     model::ResolvedFlowParam r;
     r.path = path;

@@ -122,4 +122,9 @@ void ResolveModels(ResolverState& s, Pending& p);
 void CheckModelPoses(ResolverState& s, const Pending& p, const Scope& scope,
                      model::Dialect dialect);
 
+// task_fsm.cpp
+/// \p instance's skill as the runner runs it, every value checked and folded.
+bundle::Fsm ResolveTaskFsm(const model::Project& project, const model::Skill& skill,
+                           const model::TaskInstance& instance, DiagnosticEngine& diags);
+
 }  // namespace tcc::resolve::resolver

@@ -72,6 +72,13 @@ std::string ShortestDouble(double value) {
   return std::string(buf, r.ptr);
 }
 
+double TidyNumber(double value) {
+  if (std::abs(value) < 1e-12) return 0;
+  double rounded = value;
+  ParseDecimal(FormatDouble(value), &rounded);
+  return rounded;
+}
+
 bool ParseDecimal(std::string_view s, double* value) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);  // from_chars takes '-' only
   if (s.empty()) return false;

@@ -10,7 +10,6 @@
 #include "tcc/model/geometry.h"
 #include "tcc/model/project.h"
 #include "tcc/model/resolved.h"
-#include "tcc/support/diagnostic_engine.h"
 
 namespace tcc::emit {
 
@@ -47,10 +46,9 @@ struct BuiltBundle {
   std::vector<BundleFile> files;  // meshes next to bundle.json
 };
 
-/// Builds the bundle: every state's configuration folded where possible, run-time
-/// expressions where not. Problems a runner could not live with (a state whose configuration
-/// cannot be computed) are reported and leave the bundle incomplete.
-BuiltBundle BuildBundle(const BundleInput& input, DiagnosticEngine& diags);
+/// Builds the bundle from what lib/resolve checked and folded (each instance's `fsm`), the
+/// plan and the geometry facts. It reports nothing: the problems were reported upstream.
+BuiltBundle BuildBundle(const BundleInput& input);
 
 /// A binary STL of \p mesh (metres, part frame), with a fixed header so that it is
 /// byte-identical from run to run.

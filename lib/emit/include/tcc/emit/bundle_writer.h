@@ -19,6 +19,6 @@ struct BundleOutput {
 };
 
 /// BuildBundle, then WriteBundleJson.
-BundleOutput WriteBundle(const BundleInput& input, DiagnosticEngine& diags);
+BundleOutput WriteBundle(const BundleInput& input);
 
 }  // namespace tcc::emit

@@ -81,6 +81,9 @@ struct CallArg {
   std::string text;  // as written (the string, the number's text, "true")
   double number = 0;
   bool is_number = false;  // kNumber, kept for the runner's checks
+  /// A vector or pose given to a call: written as the text of its JSON value (the runner
+  /// reads that text back).
+  std::optional<model::Value> constant;
 };
 struct Call {
   std::string call;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tcc/model/bundle.h"
 #include "tcc/model/skill.h"
 #include "tcc/model/value.h"
 #include "tcc/support/source_loc.h"
@@ -60,6 +61,9 @@ struct TaskInstance {
   SourceLoc loc;      // the workflow node, or the task
   std::vector<ResolvedParam> params;
   std::vector<ResolvedModel> models;
+  /// The skill's state machine with every value checked and folded (lib/resolve), as the
+  /// bundle carries it; empty when the skill is unknown.
+  std::optional<bundle::Fsm> fsm;
 
   const ResolvedParam* Find(std::string_view n) const {
     for (const auto& p : params) {

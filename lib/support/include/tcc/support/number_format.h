@@ -21,6 +21,10 @@ std::string FormatSignificant(double value, int digits);
 /// The shortest text that reads back as exactly \p value ("0.1", "-90", "1e-06").
 std::string ShortestDouble(double value);
 
+/// \p value as the outputs show it, read back: rounded to FormatDouble's 15 digits, with -0
+/// and noise below 1e-12 as 0. Values computed from it then agree with what was printed.
+double TidyNumber(double value);
+
 /// Reads a decimal number as JSON and YAML write it: an optional sign, digits, an optional
 /// fraction and exponent. No hexadecimal, no "inf", no surrounding space. Out-of-range
 /// magnitudes become ±HUGE_VAL (and still return true), as strtod does.
