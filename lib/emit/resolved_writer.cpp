@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tcc/emit/values.h"
@@ -13,7 +14,8 @@ namespace {
 
 std::string Unit(const model::ResolvedParam& p) {
   if (!p.unit.empty()) return p.unit;
-  if (p.type.kind == model::ValueKind::kScalar || p.type.kind == model::ValueKind::kVec3) return model::SiUnitSymbol(p.type.dim);
+  if (p.type.kind == model::ValueKind::kScalar || p.type.kind == model::ValueKind::kVec3)
+    return model::SiUnitSymbol(p.type.dim);
   return "";
 }
 
@@ -29,9 +31,15 @@ nlohmann::json ParamJson(const model::ResolvedParam& p) {
     case model::ResolvedParam::State::kValue:
       if (p.value) j["value"] = ValueJson(*p.value)["value"];
       break;
-    case model::ResolvedParam::State::kRuntime: j["expr"] = p.expr; break;
-    case model::ResolvedParam::State::kTaught: j["teach"] = true; break;
-    case model::ResolvedParam::State::kMissing: j["missing"] = true; break;
+    case model::ResolvedParam::State::kRuntime:
+      j["expr"] = p.expr;
+      break;
+    case model::ResolvedParam::State::kTaught:
+      j["teach"] = true;
+      break;
+    case model::ResolvedParam::State::kMissing:
+      j["missing"] = true;
+      break;
   }
   if (!p.binding.empty()) j["binding"] = p.binding;
   if (p.hidden) j["hidden"] = true;
@@ -47,8 +55,8 @@ std::string PoseText(const model::Pose& pose) {
   double roll = std::atan2(m(2, 1), m(2, 2)), yaw = std::atan2(m(1, 0), m(0, 0));
   auto mm = [](double x) { return FormatSignificant(std::abs(x) < 1e-9 ? 0 : x * 1000, 6); };
   auto deg = [](double x) { return FormatSignificant(std::abs(x) < 1e-9 ? 0 : x * 180 / M_PI, 6); };
-  return "[" + mm(pose.position.x()) + ", " + mm(pose.position.y()) + ", " + mm(pose.position.z()) + "] mm, rpy [" +
-         deg(roll) + ", " + deg(pitch) + ", " + deg(yaw) + "] deg";
+  return "[" + mm(pose.position.x()) + ", " + mm(pose.position.y()) + ", " + mm(pose.position.z()) +
+         "] mm, rpy [" + deg(roll) + ", " + deg(pitch) + ", " + deg(yaw) + "] deg";
 }
 
 // The value as a user reads it: in the declared display unit when there is one.
@@ -61,14 +69,18 @@ std::string Display(const model::ResolvedParam& p) {
         double scale;
         model::Dimension d;
         size_t off, len;
-        if (model::ParseUnit(p.unit, &scale, &d, &off, &len) && scale != 0) return FormatSignificant(v.s / scale, 6);
+        if (model::ParseUnit(p.unit, &scale, &d, &off, &len) && scale != 0)
+          return FormatSignificant(v.s / scale, 6);
       }
       if (v.type.kind == model::ValueKind::kPose) return PoseText(v.pose);
       return v.ToString();
     }
-    case model::ResolvedParam::State::kRuntime: return "at run time: " + p.expr;
-    case model::ResolvedParam::State::kTaught: return "taught at run time";
-    case model::ResolvedParam::State::kMissing: return "(missing)";
+    case model::ResolvedParam::State::kRuntime:
+      return "at run time: " + p.expr;
+    case model::ResolvedParam::State::kTaught:
+      return "taught at run time";
+    case model::ResolvedParam::State::kMissing:
+      return "(missing)";
   }
   return "";
 }
@@ -78,7 +90,8 @@ std::string Display(const model::ResolvedParam& p) {
 nlohmann::json ResolvedParamJson(const model::ResolvedParam& p) { return ParamJson(p); }
 std::string ResolvedParamDisplay(const model::ResolvedParam& p) { return Display(p); }
 
-std::string WriteResolvedJson(const model::ResolvedProgram& program, const ResolvedWriteOptions& options) {
+std::string WriteResolvedJson(const model::ResolvedProgram& program,
+                              const ResolvedWriteOptions& options) {
   nlohmann::json instances = nlohmann::json::array();
   for (const model::TaskInstance& t : program.instances) {
     nlohmann::json params = nlohmann::json::array();
@@ -98,8 +111,11 @@ std::string WriteResolvedJson(const model::ResolvedProgram& program, const Resol
   }
   nlohmann::json flow = nlohmann::json::array();
   for (const model::ResolvedFlowParam& f : program.flow) {
-    nlohmann::json j = {{"name", f.path}, {"type", std::string(model::ValueKindName(f.type.kind))}, {"runtime", f.runtime},
-                        {"readers", f.readers}, {"writers", f.writers}};
+    nlohmann::json j = {{"name", f.path},
+                        {"type", std::string(model::ValueKindName(f.type.kind))},
+                        {"runtime", f.runtime},
+                        {"readers", f.readers},
+                        {"writers", f.writers}};
     if (f.value) j["value"] = ValueJson(*f.value)["value"];
     flow.push_back(j);
   }
@@ -108,7 +124,8 @@ std::string WriteResolvedJson(const model::ResolvedProgram& program, const Resol
   return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-std::string WriteResolvedText(const model::ResolvedProgram& program, const ResolvedWriteOptions& options) {
+std::string WriteResolvedText(const model::ResolvedProgram& program,
+                              const ResolvedWriteOptions& options) {
   std::string out;
   for (const model::TaskInstance& t : program.instances) {
     out += t.path + "  (skill " + (t.skill.empty() ? std::string("?") : t.skill);
@@ -117,7 +134,10 @@ std::string WriteResolvedText(const model::ResolvedProgram& program, const Resol
     std::vector<std::vector<std::string>> rows = {{"parameter", "value", "unit", "set", "source"}};
     for (const model::ResolvedParam& p : t.params) {
       if (p.hidden && !options.show_hidden) continue;
-      rows.push_back({p.name, Display(p), p.state == model::ResolvedParam::State::kValue ? (p.unit.empty() ? Unit(p) : p.unit) : "",
+      rows.push_back({p.name, Display(p),
+                      p.state == model::ResolvedParam::State::kValue
+                          ? (p.unit.empty() ? Unit(p) : p.unit)
+                          : "",
                       std::string(model::ParamSetName(p.set)), p.source});
     }
     std::vector<size_t> w(5, 0);
@@ -126,7 +146,8 @@ std::string WriteResolvedText(const model::ResolvedProgram& program, const Resol
     }
     for (const auto& r : rows) {
       std::string line = "  ";
-      for (size_t i = 0; i < 5; ++i) line += r[i] + (i < 4 ? std::string(w[i] - r[i].size() + 2, ' ') : "");
+      for (size_t i = 0; i < 5; ++i)
+        line += r[i] + (i < 4 ? std::string(w[i] - r[i].size() + 2, ' ') : "");
       while (!line.empty() && line.back() == ' ') line.pop_back();
       out += line + "\n";
     }
@@ -137,8 +158,10 @@ std::string WriteResolvedText(const model::ResolvedProgram& program, const Resol
     out += "flow parameters\n";
     for (const model::ResolvedFlowParam& f : program.flow) {
       out += "  " + f.path + ": " + std::string(model::ValueKindName(f.type.kind));
-      if (f.runtime) out += ", written at run time by " + Join(f.writers, ", ");
-      else if (f.value) out += " = " + f.value->ToString();
+      if (f.runtime)
+        out += ", written at run time by " + Join(f.writers, ", ");
+      else if (f.value)
+        out += " = " + f.value->ToString();
       if (!f.readers.empty()) out += "; read by " + Join(f.readers, ", ");
       out += "\n";
     }

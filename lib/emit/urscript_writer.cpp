@@ -21,18 +21,24 @@ std::string Num(double x) { return FormatDouble(std::abs(x) < 1e-12 ? 0 : x); }
 
 std::string PoseLiteral(const model::Pose& p) {
   model::Vec3 rv = p.RotationVector();
-  return "p[" + Num(p.position.x()) + ", " + Num(p.position.y()) + ", " + Num(p.position.z()) + ", " + Num(rv.x()) + ", " +
-         Num(rv.y()) + ", " + Num(rv.z()) + "]";
+  return "p[" + Num(p.position.x()) + ", " + Num(p.position.y()) + ", " + Num(p.position.z()) +
+         ", " + Num(rv.x()) + ", " + Num(rv.y()) + ", " + Num(rv.z()) + "]";
 }
 
 std::string Literal(const Value& v) {
   switch (v.type.kind) {
-    case model::ValueKind::kBool: return v.b ? "True" : "False";
-    case model::ValueKind::kInt: return std::to_string(v.i);
-    case model::ValueKind::kScalar: return Num(v.s);
-    case model::ValueKind::kVec3: return "[" + Num(v.v.x()) + ", " + Num(v.v.y()) + ", " + Num(v.v.z()) + "]";
-    case model::ValueKind::kPose: return PoseLiteral(v.pose);
-    case model::ValueKind::kRotation: return PoseLiteral(model::Pose{model::Vec3::Zero(), Eigen::Quaterniond(v.r)});
+    case model::ValueKind::kBool:
+      return v.b ? "True" : "False";
+    case model::ValueKind::kInt:
+      return std::to_string(v.i);
+    case model::ValueKind::kScalar:
+      return Num(v.s);
+    case model::ValueKind::kVec3:
+      return "[" + Num(v.v.x()) + ", " + Num(v.v.y()) + ", " + Num(v.v.z()) + "]";
+    case model::ValueKind::kPose:
+      return PoseLiteral(v.pose);
+    case model::ValueKind::kRotation:
+      return PoseLiteral(model::Pose{model::Vec3::Zero(), Eigen::Quaterniond(v.r)});
     case model::ValueKind::kString: {
       std::string out = "\"";
       for (char c : v.str) out += (c == '"' ? '\'' : c);
@@ -51,7 +57,8 @@ std::string Ident(std::string s) {
 
 // The helpers: what each atomic skill does on the arm. Each returns the index of the event it
 // ends on, in the order of the atomic skill's `events` (spec/std/skills/atomic.yaml).
-const char* kLibrary = R"(  # --- tcc helpers: one per atomic skill; each returns the index of its outcome event
+const char* kLibrary =
+    R"(  # --- tcc helpers: one per atomic skill; each returns the index of its outcome event
   global tcc_goal = p[0, 0, 0, 0, 0, 0]
   global tcc_vel = 0.1
   global tcc_acc = 0.5
@@ -193,21 +200,32 @@ const char* kLibrary = R"(  # --- tcc helpers: one per atomic skill; each return
 // Translates a residual (run-time) expression to URScript; empty when it cannot.
 class ExprToUr {
  public:
-  explicit ExprToUr(std::function<std::string(const std::string&)> variable) : variable_(std::move(variable)) {}
+  explicit ExprToUr(std::function<std::string(const std::string&)> variable)
+      : variable_(std::move(variable)) {}
 
   std::string operator()(const model::Expr& e) {
     switch (e.kind) {
-      case model::Expr::Kind::kLiteral: return Literal(e.value);
-      case model::Expr::Kind::kVariable: return variable_(e.name);
+      case model::Expr::Kind::kLiteral:
+        return Literal(e.value);
+      case model::Expr::Kind::kVariable:
+        return variable_(e.name);
       case model::Expr::Kind::kBinary: {
         std::string a = (*this)(*e.args[0]), b = (*this)(*e.args[1]);
         if (a.empty() || b.empty()) return "";
-        if (e.name == "*" && e.args[0]->type.kind == model::ValueKind::kPose && e.args[1]->type.kind == model::ValueKind::kPose) {
+        if (e.name == "*" && e.args[0]->type.kind == model::ValueKind::kPose &&
+            e.args[1]->type.kind == model::ValueKind::kPose) {
           return "pose_trans(" + a + ", " + b + ")";
         }
-        bool numbers = e.args[0]->type.kind != model::ValueKind::kPose && e.args[1]->type.kind != model::ValueKind::kPose &&
-                       e.args[0]->type.kind != model::ValueKind::kVec3 && e.args[1]->type.kind != model::ValueKind::kVec3;
-        if (numbers) return "(" + a + " " + (e.name == "&&" ? "and" : e.name == "||" ? "or" : e.name) + " " + b + ")";
+        bool numbers = e.args[0]->type.kind != model::ValueKind::kPose &&
+                       e.args[1]->type.kind != model::ValueKind::kPose &&
+                       e.args[0]->type.kind != model::ValueKind::kVec3 &&
+                       e.args[1]->type.kind != model::ValueKind::kVec3;
+        if (numbers)
+          return "(" + a + " " +
+                 (e.name == "&&"   ? "and"
+                  : e.name == "||" ? "or"
+                                   : e.name) +
+                 " " + b + ")";
         return "";
       }
       case model::Expr::Kind::kUnary: {
@@ -223,14 +241,15 @@ class ExprToUr {
         if (e.name == "along_x" || e.name == "along_y" || e.name == "along_z") {
           std::string f = (*this)(*e.args[0]), d = (*this)(*e.args[1]);
           if (f.empty() || d.empty()) return "";
-          std::string off = e.name == "along_x" ? "p[" + d + ", 0, 0, 0, 0, 0]"
+          std::string off = e.name == "along_x"   ? "p[" + d + ", 0, 0, 0, 0, 0]"
                             : e.name == "along_y" ? "p[0, " + d + ", 0, 0, 0, 0]"
                                                   : "p[0, 0, " + d + ", 0, 0, 0]";
           return "pose_trans(" + f + ", " + off + ")";
         }
         return "";
       }
-      default: return "";
+      default:
+        return "";
     }
   }
 
@@ -244,14 +263,18 @@ class ProgramWriter {
 
   std::string Write() {
     const model::Project& project = *in_.project;
-    out_ = "# URScript program generated by tcc from " + project.entry_path.substr(project.entry_path.find_last_of('/') + 1) +
-           " (" + in_.source_hash + ").\n# Poses are p[x, y, z, rx, ry, rz] in metres and rotation vectors; do not edit, recompile.\n";
+    out_ = "# URScript program generated by tcc from " +
+           project.entry_path.substr(project.entry_path.find_last_of('/') + 1) + " (" +
+           in_.source_hash +
+           ").\n# Poses are p[x, y, z, rx, ry, rz] in metres and rotation vectors; do not edit, "
+           "recompile.\n";
     out_ += "def tcc_" + Ident(project.name) + "():\n";
     IoMapping();
     out_ += kLibrary;
     out_ += "  # --- flow parameters\n";
     for (const model::ResolvedFlowParam& f : in_.program->flow) {
-      out_ += "  global " + FlowName(f.path) + " = " + (f.value ? Literal(*f.value) : DefaultLiteral(f.type)) + "\n";
+      out_ += "  global " + FlowName(f.path) + " = " +
+              (f.value ? Literal(*f.value) : DefaultLiteral(f.type)) + "\n";
     }
     std::map<std::string, const model::TaskInstance*> by_path;
     for (const auto& i : in_.program->instances) by_path[i.path] = &i;
@@ -273,7 +296,8 @@ class ProgramWriter {
       auto setting = [&](const char* key, double* out) {
         if (const model::Node* n = t.settings.Find(key)) {
           double v;
-          if (model::ScalarToDouble(*n, &v)) *out = v;
+          if (model::ScalarToDouble(*n, &v))
+            *out = v;
           else if (n->is_scalar()) {
             model::QuantityParse q = model::ParseQuantity(n->scalar);
             if (q.ok) *out = q.quantity.value;
@@ -289,7 +313,8 @@ class ProgramWriter {
       }
     }
     out_ += "  # --- I/O mapping (cell.tools settings)\n";
-    out_ += "  TCC_GRIPPER_CLOSE_OUT = " + Num(close) + "\n  TCC_GRIPPER_OPEN_OUT = " + Num(open) + "\n";
+    out_ += "  TCC_GRIPPER_CLOSE_OUT = " + Num(close) + "\n  TCC_GRIPPER_OPEN_OUT = " + Num(open) +
+            "\n";
     out_ += "  TCC_GRIPPER_WAIT = " + Num(wait) + "\n  TCC_SCREWDRIVER_OUT = " + Num(run) + "\n";
   }
 
@@ -297,11 +322,16 @@ class ProgramWriter {
 
   static std::string DefaultLiteral(const model::Type& t) {
     switch (t.kind) {
-      case model::ValueKind::kPose: return "p[0, 0, 0, 0, 0, 0]";
-      case model::ValueKind::kVec3: return "[0, 0, 0]";
-      case model::ValueKind::kBool: return "False";
-      case model::ValueKind::kString: return "\"\"";
-      default: return "0";
+      case model::ValueKind::kPose:
+        return "p[0, 0, 0, 0, 0, 0]";
+      case model::ValueKind::kVec3:
+        return "[0, 0, 0]";
+      case model::ValueKind::kBool:
+        return "False";
+      case model::ValueKind::kString:
+        return "\"\"";
+      default:
+        return "0";
     }
   }
 
@@ -319,16 +349,18 @@ class ProgramWriter {
     return "";
   }
 
-  std::string Config(const model::TaskInstance& inst, const model::Skill& skill, const model::SkillNode& n,
-                     const model::ParamDecl& param, bool* ok) {
+  std::string Config(const model::TaskInstance& inst, const model::Skill& skill,
+                     const model::SkillNode& n, const model::ParamDecl& param, bool* ok) {
     const model::Argument* arg = nullptr;
     for (const auto& a : n.args) {
       if (a.name == param.name) arg = &a;
     }
-    const model::ExprText* text = arg ? &arg->value : (param.default_value ? &*param.default_value : nullptr);
+    const model::ExprText* text =
+        arg ? &arg->value : (param.default_value ? &*param.default_value : nullptr);
     if (!text) return "0";
     if (text->literal) return Literal(*text->literal);
-    if (param.type.kind == model::ValueKind::kString && (text->quoted || !IsIdentifier(text->text) || !inst.Find(text->text))) {
+    if (param.type.kind == model::ValueKind::kString &&
+        (text->quoted || !IsIdentifier(text->text) || !inst.Find(text->text))) {
       return Literal(Value::String(text->text));
     }
     DiagnosticEngine quiet;  // checked before
@@ -347,7 +379,8 @@ class ProgramWriter {
       auto it = symbols.find(std::string(name));
       return it == symbols.end() ? nullptr : &it->second;
     };
-    model::Dialect dialect = skill.teaching_dialect ? model::Dialect::kTeaching : model::Dialect::kTcc;
+    model::Dialect dialect =
+        skill.teaching_dialect ? model::Dialect::kTeaching : model::Dialect::kTcc;
     model::CheckOptions o;
     o.dialect = dialect;
     if (!model::CheckExpr(*e, *text, lookup, o, quiet)) return "0";
@@ -369,12 +402,15 @@ class ProgramWriter {
     std::map<std::string, int> ids;
     int next = 1;
     for (const auto& n : skill->nodes) {
-      if (n.kind != model::SkillNode::Kind::kInitial && n.kind != model::SkillNode::Kind::kMerge) ids[n.name] = next++;
+      if (n.kind != model::SkillNode::Kind::kInitial && n.kind != model::SkillNode::Kind::kMerge)
+        ids[n.name] = next++;
     }
     auto target = [&](std::string name) {
       for (int guard = 0; guard < 64; ++guard) {
         const model::SkillNode* n = skill->FindNode(name);
-        if (!n || (n->kind != model::SkillNode::Kind::kInitial && n->kind != model::SkillNode::Kind::kMerge)) break;
+        if (!n || (n->kind != model::SkillNode::Kind::kInitial &&
+                   n->kind != model::SkillNode::Kind::kMerge))
+          break;
         for (const auto& t : skill->transitions) {
           if (t.from == name) {
             name = t.to;
@@ -400,8 +436,10 @@ class ProgramWriter {
     out_ += "  while " + (finals.empty() ? std::string("False") : cond) + ":\n";
     bool first_branch = true;
     for (const auto& n : skill->nodes) {
-      if (n.kind != model::SkillNode::Kind::kCall && n.kind != model::SkillNode::Kind::kDecision) continue;
-      out_ += std::string(first_branch ? "    if" : "    elif") + " tcc_s == " + std::to_string(ids[n.name]) + ":\n";
+      if (n.kind != model::SkillNode::Kind::kCall && n.kind != model::SkillNode::Kind::kDecision)
+        continue;
+      out_ += std::string(first_branch ? "    if" : "    elif") +
+              " tcc_s == " + std::to_string(ids[n.name]) + ":\n";
       first_branch = false;
       out_ += "      # " + n.name + (n.call.empty() ? "" : " (" + n.call + ")") + "\n";
       if (n.kind == model::SkillNode::Kind::kDecision) {
@@ -410,7 +448,8 @@ class ProgramWriter {
           if (tr.from != n.name) continue;
           (tr.on == "false" ? f : t) = target(tr.to);
         }
-        out_ += "      tcc_s = " + std::to_string(f) + "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(t) + "\n      end\n";
+        out_ += "      tcc_s = " + std::to_string(f) +
+                "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(t) + "\n      end\n";
         continue;
       }
       Call(inst, *skill, n);
@@ -437,7 +476,8 @@ class ProgramWriter {
     out_ += "  end\n";
     if (!failures.empty()) {
       out_ += "  if tcc_s == " + Join(Strings(failures), " or tcc_s == ") + ":\n";
-      out_ += "    popup(\"tcc: " + inst.path + " failed\", \"tcc\", False, True, blocking=True)\n    halt\n  end\n";
+      out_ += "    popup(\"tcc: " + inst.path +
+              " failed\", \"tcc\", False, True, blocking=True)\n    halt\n  end\n";
     }
   }
 
@@ -459,26 +499,40 @@ class ProgramWriter {
       return p ? Config(inst, skill, n, *p, &ok) : std::string("0");
     };
     std::string call;
-    if (a->name == "move_cartesian") call = "tcc_move(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " + c("timeout") + ")";
-    else if (a->name == "guarded_cartesian") call = "tcc_guarded(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " + c("force_threshold") + ", " + c("timeout") + ")";
-    else if (a->name == "cylinder_insert") call = "tcc_insert(" + c("task_frame") + ", " + c("insertion_force") + ", " + c("dither_amplitude") + ", " + c("dither_frequency") + ", " + c("insertion_length") + ", " + c("timeout") + ")";
-    else if (a->name == "press") call = "tcc_press(" + c("task_frame") + ", " + c("force") + ", " + c("timeout") + ")";
-    else if (a->name == "screw_in") call = "tcc_screw(" + c("task_frame") + ", " + c("torque") + ", " + c("speed") + ", " + c("timeout") + ")";
-    else if (a->name == "gripper") call = "tcc_gripper(" + std::string(c("action") == "\"close\"" ? "True" : "False") + ")";
-    else if (a->name == "tool_change") call = "tcc_tool_change(" + c("station") + ")";
-    else if (a->name == "wait_user") call = "tcc_ask(" + c("message") + ")";
+    if (a->name == "move_cartesian")
+      call = "tcc_move(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " +
+             c("timeout") + ")";
+    else if (a->name == "guarded_cartesian")
+      call = "tcc_guarded(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " +
+             c("force_threshold") + ", " + c("timeout") + ")";
+    else if (a->name == "cylinder_insert")
+      call = "tcc_insert(" + c("task_frame") + ", " + c("insertion_force") + ", " +
+             c("dither_amplitude") + ", " + c("dither_frequency") + ", " + c("insertion_length") +
+             ", " + c("timeout") + ")";
+    else if (a->name == "press")
+      call = "tcc_press(" + c("task_frame") + ", " + c("force") + ", " + c("timeout") + ")";
+    else if (a->name == "screw_in")
+      call = "tcc_screw(" + c("task_frame") + ", " + c("torque") + ", " + c("speed") + ", " +
+             c("timeout") + ")";
+    else if (a->name == "gripper")
+      call = "tcc_gripper(" + std::string(c("action") == "\"close\"" ? "True" : "False") + ")";
+    else if (a->name == "tool_change")
+      call = "tcc_tool_change(" + c("station") + ")";
+    else if (a->name == "wait_user")
+      call = "tcc_ask(" + c("message") + ")";
     else {
       if (!reported_.count(a->name)) {
         reported_.insert(a->name);
         diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, n.call_loc,
-                      "the URScript program stops at '" + inst.path + "': a UR arm cannot run " + Quote(a->name) +
-                          " (the bundle runs it in tcc-run's simulation)");
+                      "the URScript program stops at '" + inst.path + "': a UR arm cannot run " +
+                          Quote(a->name) + " (the bundle runs it in tcc-run's simulation)");
       }
       call = "tcc_unsupported(\"" + a->name + " in " + inst.path + "\")";
     }
     if (!ok) {
       diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, n.call_loc,
-                    "a run-time value of '" + inst.path + "' state " + Quote(n.name) + " has no URScript form; the program stops there");
+                    "a run-time value of '" + inst.path + "' state " + Quote(n.name) +
+                        " has no URScript form; the program stops there");
       call = "tcc_unsupported(\"run-time value in " + inst.path + "/" + n.name + "\")";
     }
     out_ += "      tcc_r = " + call + "\n";

@@ -3,8 +3,9 @@
 // models), model masters, derivation tables, workflows. Private to lib/load.
 #pragma once
 
-#include "readers.h"
 #include "tcc/model/project.h"
+
+#include "readers.h"
 
 namespace tcc::load {
 
@@ -14,12 +15,18 @@ struct LibraryContext {
   bool prelude = false;
 };
 
-void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
-void ReadProfiles(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
-void ReadSkills(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
-void ReadMasters(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
-void ReadTables(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
-void ReadSelection(const Node& node, model::Project& project, const LibraryContext& ctx, DiagnosticEngine& diags);
+void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryContext& ctx,
+                      DiagnosticEngine& diags);
+void ReadProfiles(const Node& node, model::Project& project, const LibraryContext& ctx,
+                  DiagnosticEngine& diags);
+void ReadSkills(const Node& node, model::Project& project, const LibraryContext& ctx,
+                DiagnosticEngine& diags);
+void ReadMasters(const Node& node, model::Project& project, const LibraryContext& ctx,
+                 DiagnosticEngine& diags);
+void ReadTables(const Node& node, model::Project& project, const LibraryContext& ctx,
+                DiagnosticEngine& diags);
+void ReadSelection(const Node& node, model::Project& project, const LibraryContext& ctx,
+                   DiagnosticEngine& diags);
 /// `workflow:` (the main one) and `workflows:` (named sub-workflows).
 void ReadMainWorkflow(const Node& node, model::Project& project, DiagnosticEngine& diags);
 void ReadWorkflows(const Node& node, model::Project& project, DiagnosticEngine& diags);

@@ -11,7 +11,8 @@ namespace tcc::resolve {
 
 bool CheckSkill(const model::Skill& skill, const model::Project& project, DiagnosticEngine& diags);
 bool CheckAtomicSkills(const model::Project& project, DiagnosticEngine& diags);
-bool CheckWorkflow(const model::Workflow& wf, const model::Project& project, DiagnosticEngine& diags);
+bool CheckWorkflow(const model::Workflow& wf, const model::Project& project,
+                   DiagnosticEngine& diags);
 bool CheckSubworkflowCycles(const model::Project& project, DiagnosticEngine& diags);
 
 /// The shipped profiles that run \p call (for "which profiles have it" notes).

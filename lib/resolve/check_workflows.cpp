@@ -3,10 +3,11 @@
 #include <functional>
 #include <set>
 
+#include "tcc/support/strings.h"
+
 #include "check_internal.h"
 #include "fsm_check.h"
 #include "scope.h"
-#include "tcc/support/strings.h"
 
 namespace tcc::resolve {
 
@@ -65,17 +66,20 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
   for (const auto& m : wf.models) {
     auto it = seen.find(m.name);
     if (it != seen.end()) {
-      Diagnostic& d = diags.Report(DiagCode::kDuplicateFlowParam, m.loc,
-                                   what + " declares " + Quote(m.name) + " both as a flow parameter and as a model");
+      Diagnostic& d = diags.Report(
+          DiagCode::kDuplicateFlowParam, m.loc,
+          what + " declares " + Quote(m.name) + " both as a flow parameter and as a model");
       d.notes.push_back({it->second, "the flow parameter"});
       ok = false;
     }
     if (!m.part.empty() && project.FindPart(m.part) < 0) {
-      diags.Report(DiagCode::kUnknownPart, m.loc, "model " + Quote(m.name) + " names unknown part " + Quote(m.part));
+      diags.Report(DiagCode::kUnknownPart, m.loc,
+                   "model " + Quote(m.name) + " names unknown part " + Quote(m.part));
       ok = false;
     }
     if (!m.master.empty() && !project.FindMaster(m.master)) {
-      diags.Report(DiagCode::kUnknownBinding, m.loc, "model " + Quote(m.name) + " names unknown model master " + Quote(m.master));
+      diags.Report(DiagCode::kUnknownBinding, m.loc,
+                   "model " + Quote(m.name) + " names unknown model master " + Quote(m.master));
       ok = false;
     }
   }
@@ -85,26 +89,40 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
   for (const WorkflowNode& n : wf.nodes) {
     FsmNode f{n.name, n.loc, FsmNode::Kind::kOther};
     switch (n.kind) {
-      case WorkflowNode::Kind::kInitial: f.kind = FsmNode::Kind::kInitial; break;
-      case WorkflowNode::Kind::kFinal: f.kind = FsmNode::Kind::kFinal; break;
-      case WorkflowNode::Kind::kDecision: f.kind = FsmNode::Kind::kDecision; break;
-      case WorkflowNode::Kind::kMerge: f.kind = FsmNode::Kind::kMerge; break;
-      default: break;
+      case WorkflowNode::Kind::kInitial:
+        f.kind = FsmNode::Kind::kInitial;
+        break;
+      case WorkflowNode::Kind::kFinal:
+        f.kind = FsmNode::Kind::kFinal;
+        break;
+      case WorkflowNode::Kind::kDecision:
+        f.kind = FsmNode::Kind::kDecision;
+        break;
+      case WorkflowNode::Kind::kMerge:
+        f.kind = FsmNode::Kind::kMerge;
+        break;
+      default:
+        break;
     }
     nodes.push_back(f);
   }
   std::vector<FsmEdge> edges;
   for (const model::WorkflowEdge& e : wf.edges) {
-    std::string label = e.when == model::WorkflowEdge::When::kTrue ? "true" : e.when == model::WorkflowEdge::When::kFalse ? "false" : "";
+    std::string label = e.when == model::WorkflowEdge::When::kTrue    ? "true"
+                        : e.when == model::WorkflowEdge::When::kFalse ? "false"
+                                                                      : "";
     edges.push_back({e.from, e.to, label, e.loc});
   }
-  FsmRules rules{what, /*implicit_initial=*/false, /*event_exits=*/false, /*forbid_implicit_merge=*/true};
+  FsmRules rules{what, /*implicit_initial=*/false, /*event_exits=*/false,
+                 /*forbid_implicit_merge=*/true};
   ok &= CheckFsm(nodes, edges, rules, diags);
 
   // Flow scope for conditions.
   Scope scope;
-  for (const auto& p : wf.params) scope.Add(p.name, model::Symbol{p.type, std::nullopt, false, "flow parameter"});
-  scope.Add("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true, "result"});
+  for (const auto& p : wf.params)
+    scope.Add(p.name, model::Symbol{p.type, std::nullopt, false, "flow parameter"});
+  scope.Add("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt,
+                                     true, "result"});
 
   std::set<std::string> used;
   for (const WorkflowNode& n : wf.nodes) {
@@ -114,16 +132,18 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
           std::vector<std::string> names;
           for (const auto& t : project.tasks) names.push_back(t.name);
           std::string guess = ClosestMatch(n.task, names);
-          diags.Report(DiagCode::kUnknownTask, n.ref_loc, "node " + Quote(n.name) + " names unknown task " + Quote(n.task) +
-                                                              (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+          diags.Report(DiagCode::kUnknownTask, n.ref_loc,
+                       "node " + Quote(n.name) + " names unknown task " + Quote(n.task) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
           ok = false;
         }
         if (!n.skill.empty() && !project.FindSkill(n.skill)) {
           std::vector<std::string> names;
           for (const auto& s : project.skills) names.push_back(s.name);
           std::string guess = ClosestMatch(n.skill, names);
-          diags.Report(DiagCode::kUnknownSkill, n.ref_loc, "node " + Quote(n.name) + " names unknown skill " + Quote(n.skill) +
-                                                               (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+          diags.Report(DiagCode::kUnknownSkill, n.ref_loc,
+                       "node " + Quote(n.name) + " names unknown skill " + Quote(n.skill) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
           ok = false;
         }
         break;
@@ -132,14 +152,16 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
           std::vector<std::string> names;
           for (const auto& w : project.workflows) names.push_back(w.name);
           std::string guess = ClosestMatch(n.workflow, names);
-          diags.Report(DiagCode::kUnknownNode, n.ref_loc, "node " + Quote(n.name) + " names unknown workflow " + Quote(n.workflow) +
-                                                              (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+          diags.Report(DiagCode::kUnknownNode, n.ref_loc,
+                       "node " + Quote(n.name) + " names unknown workflow " + Quote(n.workflow) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
           ok = false;
         }
         break;
       case WorkflowNode::Kind::kDecision: {
         model::Type b{model::ValueKind::kBool, {}, false};
-        auto e = CheckIn(n.condition, scope, model::Dialect::kTcc, &b, "condition of " + Quote(n.name), diags);
+        auto e = CheckIn(n.condition, scope, model::Dialect::kTcc, &b,
+                         "condition of " + Quote(n.name), diags);
         if (!e) {
           ok = false;
         } else {
@@ -149,7 +171,8 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
         }
         break;
       }
-      default: break;
+      default:
+        break;
     }
     for (const std::vector<model::Binding>* list : {&n.bindings, &n.models}) {
       bool model_slots = list == &n.models;
@@ -157,10 +180,11 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
         SourceKind k = Classify(wf, project, b.source);
         if (k == SourceKind::kNone) {
           std::string guess = ClosestMatch(b.source, SourceNames(wf));
-          Diagnostic& d = diags.Report(DiagCode::kUnknownBinding, b.loc,
-                                       Quote(b.param) + " of node " + Quote(n.name) + " is bound to " + Quote(b.source) +
-                                           ", which is no flow parameter, model or model frame of " + what +
-                                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+          Diagnostic& d = diags.Report(
+              DiagCode::kUnknownBinding, b.loc,
+              Quote(b.param) + " of node " + Quote(n.name) + " is bound to " + Quote(b.source) +
+                  ", which is no flow parameter, model or model frame of " + what +
+                  (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
           if (!guess.empty()) d.fix = FixHint{b.loc, guess};
           ok = false;
           continue;
@@ -169,14 +193,19 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
         size_t dot = b.source.find('.');
         if (dot != std::string::npos) used.insert(b.source.substr(0, dot));
         if (model_slots && k != SourceKind::kModel) {
-          diags.Report(DiagCode::kPortKindMismatch, b.loc, "model " + Quote(b.param) + " of node " + Quote(n.name) +
-                                                               " must be bound to a model, not to " +
-                                                               (k == SourceKind::kFlowParam ? "the flow parameter " : "the frame ") + Quote(b.source));
+          diags.Report(DiagCode::kPortKindMismatch, b.loc,
+                       "model " + Quote(b.param) + " of node " + Quote(n.name) +
+                           " must be bound to a model, not to " +
+                           (k == SourceKind::kFlowParam ? "the flow parameter " : "the frame ") +
+                           Quote(b.source));
           ok = false;
-        } else if (!model_slots && k == SourceKind::kModel && n.kind != WorkflowNode::Kind::kSubworkflow) {
-          diags.Report(DiagCode::kPortKindMismatch, b.loc, "parameter " + Quote(b.param) + " of node " + Quote(n.name) +
-                                                               " is bound to the model " + Quote(b.source) +
-                                                               "; bind models under 'models:', or a frame as '" + b.source + ".<frame>'");
+        } else if (!model_slots && k == SourceKind::kModel &&
+                   n.kind != WorkflowNode::Kind::kSubworkflow) {
+          diags.Report(DiagCode::kPortKindMismatch, b.loc,
+                       "parameter " + Quote(b.param) + " of node " + Quote(n.name) +
+                           " is bound to the model " + Quote(b.source) +
+                           "; bind models under 'models:', or a frame as '" + b.source +
+                           ".<frame>'");
           ok = false;
         }
       }
@@ -184,10 +213,13 @@ bool CheckWorkflow(const Workflow& wf, const model::Project& project, Diagnostic
   }
   for (const model::FlowParam& p : wf.params) {
     if (!used.count(p.name)) {
-      diags.Report(DiagCode::kUnboundFlowParam, p.loc, "flow parameter " + Quote(p.name) + " of " + what + " is bound to no task parameter");
+      diags.Report(
+          DiagCode::kUnboundFlowParam, p.loc,
+          "flow parameter " + Quote(p.name) + " of " + what + " is bound to no task parameter");
     }
     if (p.value) {
-      ok &= CheckIn(*p.value, Scope(), model::Dialect::kTcc, &p.type, "value of flow parameter " + Quote(p.name), diags) != nullptr;
+      ok &= CheckIn(*p.value, Scope(), model::Dialect::kTcc, &p.type,
+                    "value of flow parameter " + Quote(p.name), diags) != nullptr;
     }
   }
   return ok;
@@ -205,8 +237,9 @@ bool CheckSubworkflowCycles(const model::Project& project, DiagnosticEngine& dia
       const Workflow* sub = project.FindWorkflow(n.workflow);
       if (!sub) continue;
       if (state[sub->name] == 1) {
-        Diagnostic& d = diags.Report(DiagCode::kSubworkflowCycle, n.ref_loc,
-                                     "workflow " + Quote(wf.name) + " uses " + Quote(sub->name) + ", which uses it in turn");
+        Diagnostic& d = diags.Report(
+            DiagCode::kSubworkflowCycle, n.ref_loc,
+            "workflow " + Quote(wf.name) + " uses " + Quote(sub->name) + ", which uses it in turn");
         for (const WorkflowNode* p : path) d.notes.push_back({p->ref_loc, "used here"});
         ok = false;
         continue;

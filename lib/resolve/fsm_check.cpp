@@ -23,9 +23,10 @@ bool CheckFsm(const std::vector<FsmNode>& nodes, const std::vector<FsmEdge>& edg
       if (by_name.count(*end)) continue;
       known = false;
       std::string guess = ClosestMatch(*end, names);
-      Diagnostic& d = diags.Report(DiagCode::kUnknownNode, e.loc,
-                                   rules.what + " has no node " + Quote(*end) +
-                                       (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+      Diagnostic& d =
+          diags.Report(DiagCode::kUnknownNode, e.loc,
+                       rules.what + " has no node " + Quote(*end) +
+                           (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
       if (!guess.empty()) d.fix = FixHint{e.loc, guess};
       ok = false;
     }
@@ -42,7 +43,8 @@ bool CheckFsm(const std::vector<FsmNode>& nodes, const std::vector<FsmEdge>& edg
   if (initials.empty() && rules.implicit_initial && !nodes.empty()) {
     entry = &nodes.front();
   } else if (initials.size() != 1) {
-    SourceLoc at = initials.size() > 1 ? initials[1]->loc : (nodes.empty() ? SourceLoc{} : nodes.front().loc);
+    SourceLoc at =
+        initials.size() > 1 ? initials[1]->loc : (nodes.empty() ? SourceLoc{} : nodes.front().loc);
     Diagnostic& d = diags.Report(DiagCode::kInitialNode, at,
                                  rules.what + " has " + std::to_string(initials.size()) +
                                      " initial nodes; it needs exactly one");
@@ -65,32 +67,38 @@ bool CheckFsm(const std::vector<FsmNode>& nodes, const std::vector<FsmEdge>& edg
           ok = false;
         }
         if (!entries.empty()) {
-          Diagnostic& d = diags.Report(DiagCode::kInitialNode, entries[0]->loc,
-                                       "an edge leads into the initial node " + Quote(n.name) + " of " + rules.what);
+          Diagnostic& d = diags.Report(
+              DiagCode::kInitialNode, entries[0]->loc,
+              "an edge leads into the initial node " + Quote(n.name) + " of " + rules.what);
           d.notes.push_back({n.loc, "the initial node"});
           ok = false;
         }
         break;
       case FsmNode::Kind::kFinal:
         if (!exits.empty()) {
-          diags.Report(DiagCode::kFinalNodeExit, exits[0]->loc,
-                       "final node " + Quote(n.name) + " of " + rules.what + " has an outgoing edge");
+          diags.Report(
+              DiagCode::kFinalNodeExit, exits[0]->loc,
+              "final node " + Quote(n.name) + " of " + rules.what + " has an outgoing edge");
           ok = false;
         }
         break;
       case FsmNode::Kind::kDecision: {
         int t = 0, f = 0, other = 0;
         for (const FsmEdge* e : exits) {
-          if (e->label == "true") ++t;
-          else if (e->label == "false") ++f;
-          else ++other;
+          if (e->label == "true")
+            ++t;
+          else if (e->label == "false")
+            ++f;
+          else
+            ++other;
         }
         if (t != 1 || f != 1 || other != 0) {
-          diags.Report(DiagCode::kDecisionExits, n.loc,
-                       "decision " + Quote(n.name) + " of " + rules.what + " has " + std::to_string(t) +
-                           " true and " + std::to_string(f) + " false exit(s)" +
-                           (other ? " and " + std::to_string(other) + " unconditional one(s)" : "") +
-                           "; it needs exactly one of each ('then' and 'else')");
+          diags.Report(
+              DiagCode::kDecisionExits, n.loc,
+              "decision " + Quote(n.name) + " of " + rules.what + " has " + std::to_string(t) +
+                  " true and " + std::to_string(f) + " false exit(s)" +
+                  (other ? " and " + std::to_string(other) + " unconditional one(s)" : "") +
+                  "; it needs exactly one of each ('then' and 'else')");
           ok = false;
         }
         break;
@@ -101,10 +109,11 @@ bool CheckFsm(const std::vector<FsmNode>& nodes, const std::vector<FsmEdge>& edg
           bool duplicate = !labels.insert(e->label).second;
           bool several = !rules.event_exits && exits.size() > 1;
           if (duplicate || (several && e != exits[0])) {
-            Diagnostic& d = diags.Report(DiagCode::kMultipleExits, e->loc,
-                                         Quote(n.name) + " in " + rules.what + " has more than one " +
-                                             (e->label.empty() ? std::string("exit") : "exit on " + Quote(e->label)) +
-                                             "; only decisions branch (add a decision node)");
+            Diagnostic& d = diags.Report(
+                DiagCode::kMultipleExits, e->loc,
+                Quote(n.name) + " in " + rules.what + " has more than one " +
+                    (e->label.empty() ? std::string("exit") : "exit on " + Quote(e->label)) +
+                    "; only decisions branch (add a decision node)");
             d.notes.push_back({exits[0]->loc, "the first exit"});
             ok = false;
             break;
@@ -112,7 +121,8 @@ bool CheckFsm(const std::vector<FsmNode>& nodes, const std::vector<FsmEdge>& edg
         }
         if (exits.empty()) {
           diags.Report(DiagCode::kNoExit, n.loc,
-                       Quote(n.name) + " in " + rules.what + " has no outgoing edge (end it with a final node)");
+                       Quote(n.name) + " in " + rules.what +
+                           " has no outgoing edge (end it with a final node)");
           ok = false;
         }
         break;

@@ -24,9 +24,9 @@ struct FsmEdge {
 };
 
 struct FsmRules {
-  std::string what;                // "skill 'grasp_and_insert'", "workflow 'main'"
-  bool implicit_initial = false;   // no initial node: the first node is the entry
-  bool event_exits = false;        // other nodes may have one exit per distinct event
+  std::string what;               // "skill 'grasp_and_insert'", "workflow 'main'"
+  bool implicit_initial = false;  // no initial node: the first node is the entry
+  bool event_exits = false;       // other nodes may have one exit per distinct event
   bool forbid_implicit_merge = false;
 };
 

@@ -34,20 +34,22 @@ Scope SkillScope(const model::Skill& skill, const model::Project& project) {
       }
     }
   }
-  scope.Add("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true, "result"});
+  scope.Add("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt,
+                                     true, "result"});
   return scope;
 }
 
-std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& scope, model::Dialect dialect,
-                                     const model::Type* expected, const std::string& what,
-                                     DiagnosticEngine& diags) {
+std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& scope,
+                                     model::Dialect dialect, const model::Type* expected,
+                                     const std::string& what, DiagnosticEngine& diags) {
   std::unique_ptr<model::Expr> e;
   if (text.literal) {
     e = std::make_unique<model::Expr>();
     e->kind = model::Expr::Kind::kLiteral;
     e->value = *text.literal;
     e->type = text.literal->type;
-  } else if (expected && expected->kind == model::ValueKind::kString && !IsStringReference(text, scope)) {
+  } else if (expected && expected->kind == model::ValueKind::kString &&
+             !IsStringReference(text, scope)) {
     // A string parameter takes the text itself ("M4", "close"), unless it names a string.
     e = std::make_unique<model::Expr>();
     e->kind = model::Expr::Kind::kLiteral;
@@ -65,8 +67,8 @@ std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& s
   if (expected && !expected->Accepts(e->type)) {
     bool unit = expected->kind == e->type.kind;
     diags.Report(unit ? DiagCode::kExprUnitMismatch : DiagCode::kExprTypeMismatch, text.loc,
-                 what + " must be " + WithArticle(expected->ToString()) + ", but " + Quote(text.text) + " is " +
-                     WithArticle(e->type.ToString()));
+                 what + " must be " + WithArticle(expected->ToString()) + ", but " +
+                     Quote(text.text) + " is " + WithArticle(e->type.ToString()));
     return nullptr;
   }
   return e;

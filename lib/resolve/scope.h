@@ -35,9 +35,9 @@ model::Dialect DialectOf(const model::Skill& skill);
 
 /// Parses and type-checks \p text in \p scope; nullptr (after reporting) on errors. When
 /// \p expected is given, the result must be storable there (TCC0903/TCC0904).
-std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& scope, model::Dialect dialect,
-                                     const model::Type* expected, const std::string& what,
-                                     DiagnosticEngine& diags);
+std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& scope,
+                                     model::Dialect dialect, const model::Type* expected,
+                                     const std::string& what, DiagnosticEngine& diags);
 
 /// True when \p text is a plain name of a string-typed symbol in \p scope (a reference, not
 /// a literal string).

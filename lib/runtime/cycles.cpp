@@ -3,10 +3,11 @@
 // sensor watchdog); fault injection; pause and single-step; exit handlers; sampling.
 #include <cmath>
 
-#include "executor_impl.h"
-#include "json_text.h"
 #include "tcc/runtime/skills.h"
 #include "tcc/support/strings.h"
+
+#include "executor_impl.h"
+#include "json_text.h"
 
 namespace tcc::runtime {
 
@@ -37,7 +38,8 @@ bool Executor::Tick(Outcome* abort) {
     return false;
   }
   if (now() > options_.max_time) {
-    *abort = AbortRun("the run-time limit of " + FormatDouble(options_.max_time) + " s (--max-time) was reached");
+    *abort = AbortRun("the run-time limit of " + FormatDouble(options_.max_time) +
+                      " s (--max-time) was reached");
     pending_abort_ = *abort;
     return false;
   }
@@ -100,7 +102,8 @@ void Executor::Sample(bool always) {
   Event e(now(), "sample");
   e.vector["pose"] = PoseNumbers(s.tcp);
   if (s.wrench_valid) {
-    e.vector["wrench"] = {s.force.x(), s.force.y(), s.force.z(), s.torque.x(), s.torque.y(), s.torque.z()};
+    e.vector["wrench"] = {s.force.x(),  s.force.y(),  s.force.z(),
+                          s.torque.x(), s.torque.y(), s.torque.z()};
   } else {
     e.vector["wrench"] = {};
   }
@@ -127,7 +130,10 @@ Outcome Executor::RunCycles() {
     }
     if (!done.empty()) {
       Sample(true);
-      Emit(Event(now(), "observer").Text("path", innermost_path()).Text("kind", "activity").Text("event", done));
+      Emit(Event(now(), "observer")
+               .Text("path", innermost_path())
+               .Text("kind", "activity")
+               .Text("event", done));
       Outcome o;
       o.name = done;
       return o;
@@ -142,17 +148,23 @@ bool Executor::MonitorFires(const Monitor& m, const Level& level) {
     return std::abs(v.dot(level.task_frame.rotation * *m.axis));
   };
   switch (m.kind) {
-    case Monitor::Kind::kReached: return s.goal_distance >= 0 && s.goal_distance <= m.tolerance && !s.moving;
-    case Monitor::Kind::kForceAbove: return s.wrench_valid && along(s.force) >= m.threshold;
-    case Monitor::Kind::kTorqueAbove: return s.wrench_valid && along(s.torque) >= m.threshold;
+    case Monitor::Kind::kReached:
+      return s.goal_distance >= 0 && s.goal_distance <= m.tolerance && !s.moving;
+    case Monitor::Kind::kForceAbove:
+      return s.wrench_valid && along(s.force) >= m.threshold;
+    case Monitor::Kind::kTorqueAbove:
+      return s.wrench_valid && along(s.torque) >= m.threshold;
     case Monitor::Kind::kDepthReached: {
       model::Vec3 d = s.tcp.position - level.entry_position;
       double travelled = m.axis ? d.dot(level.task_frame.rotation * *m.axis) : d.norm();
       return travelled >= m.depth - m.tolerance;
     }
-    case Monitor::Kind::kTimeout: return now() - level.entered >= m.seconds - 1e-9;
-    case Monitor::Kind::kCollision: return s.collision;
-    case Monitor::Kind::kGripper: return s.gripper == m.gripper_state;
+    case Monitor::Kind::kTimeout:
+      return now() - level.entered >= m.seconds - 1e-9;
+    case Monitor::Kind::kCollision:
+      return s.collision;
+    case Monitor::Kind::kGripper:
+      return s.gripper == m.gripper_state;
     case Monitor::Kind::kCondition: {
       std::string error;
       std::optional<model::Value> v = scope_.Eval(m.condition, &error);
@@ -171,7 +183,9 @@ std::optional<Outcome> Executor::Observe() {
       const Monitor& m = level.state->monitors[k];
       if (!MonitorFires(m, level)) continue;
       Event e(now(), "observer");
-      e.Text("path", level.path).Text("kind", std::string(MonitorKindName(m.kind))).Text("event", m.event);
+      e.Text("path", level.path)
+          .Text("kind", std::string(MonitorKindName(m.kind)))
+          .Text("event", m.event);
       e.Number("monitor", static_cast<double>(k));
       Emit(e);
       Outcome o;
@@ -189,23 +203,30 @@ std::optional<Outcome> Executor::Observe() {
   if (!level.moves || level.suspended) return std::nullopt;
   const Sensors& s = backend_.sensors();
   auto implicit = [&](const std::string& event, const std::string& reason) {
-    Emit(Event(now(), "observer").Text("path", level.path).Text("kind", "safety").Text("event", event).Text("reason", reason));
+    Emit(Event(now(), "observer")
+             .Text("path", level.path)
+             .Text("kind", "safety")
+             .Text("event", event)
+             .Text("reason", reason));
     Outcome o;
     o.name = event;
     o.reason = reason;
     return o;
   };
   if (s.collision) {
-    return implicit("collision", "collision with " + (s.collision_with.empty() ? "the environment" : s.collision_with));
+    return implicit("collision", "collision with " + (s.collision_with.empty() ? "the environment"
+                                                                               : s.collision_with));
   }
   if (s.wrench_valid && s.force.norm() > bundle_.robot.max_force) {
-    return implicit("force_exceeded", "force " + FormatSignificant(s.force.norm(), 4) + " N above the robot's max_force " +
+    return implicit("force_exceeded", "force " + FormatSignificant(s.force.norm(), 4) +
+                                          " N above the robot's max_force " +
                                           FormatDouble(bundle_.robot.max_force) + " N");
   }
   if (!s.wrench_valid) {
     if (dropout_since_ < 0) dropout_since_ = now();
     if (now() - dropout_since_ >= kWatchdog - 1e-9) {
-      return implicit(kAborted, "no force/torque data for " + FormatDouble(kWatchdog * 1000) + " ms (sensor dropout)");
+      return implicit(kAborted, "no force/torque data for " + FormatDouble(kWatchdog * 1000) +
+                                    " ms (sensor dropout)");
     }
   } else {
     dropout_since_ = -1;
@@ -232,8 +253,10 @@ void Executor::DisarmInjections() {
   const size_t level = levels_.size() - 1;
   for (size_t i = 0; i < armed_.size();) {
     if (armed_[i].level >= level) {
-      Emit(Event(now(), "inject").Text("kind", std::string(FaultKindName(armed_[i].injection->kind)))
-               .Text("path", levels_[level].path).Flag("expired", true));
+      Emit(Event(now(), "inject")
+               .Text("kind", std::string(FaultKindName(armed_[i].injection->kind)))
+               .Text("path", levels_[level].path)
+               .Flag("expired", true));
       armed_.erase(armed_.begin() + static_cast<long>(i));
     } else {
       ++i;
@@ -247,9 +270,12 @@ std::optional<Outcome> Executor::FireInjections() {
     ArmedInjection a = armed_[i];
     armed_.erase(armed_.begin() + static_cast<long>(i));
     const Level& level = levels_[a.level];
-    Emit(Event(now(), "inject").Text("kind", std::string(FaultKindName(a.injection->kind))).Text("path", level.path));
+    Emit(Event(now(), "inject")
+             .Text("kind", std::string(FaultKindName(a.injection->kind)))
+             .Text("path", level.path));
     switch (a.injection->kind) {
-      case FaultKind::kUserAbort: return AbortRun("user abort (injected) in " + level.path);
+      case FaultKind::kUserAbort:
+        return AbortRun("user abort (injected) in " + level.path);
       case FaultKind::kTimeout: {
         // The target block's timeout observer fires now.
         std::string event = "timeout";
@@ -261,7 +287,11 @@ std::optional<Outcome> Executor::FireInjections() {
             }
           }
         }
-        Emit(Event(now(), "observer").Text("path", level.path).Text("kind", "timeout").Text("event", event).Flag("injected", true));
+        Emit(Event(now(), "observer")
+                 .Text("path", level.path)
+                 .Text("kind", "timeout")
+                 .Text("event", event)
+                 .Flag("injected", true));
         Outcome o;
         o.name = event;
         if (a.level != levels_.size() - 1) {
@@ -272,7 +302,9 @@ std::optional<Outcome> Executor::FireInjections() {
         }
         return o;
       }
-      default: backend_.Inject(a.injection->kind); break;
+      default:
+        backend_.Inject(a.injection->kind);
+        break;
     }
     --i;
   }

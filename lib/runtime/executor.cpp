@@ -4,10 +4,11 @@
 
 #include <algorithm>
 
-#include "executor_impl.h"
-#include "json_text.h"
 #include "tcc/runtime/skills.h"
 #include "tcc/support/strings.h"
+
+#include "executor_impl.h"
+#include "json_text.h"
 
 namespace tcc::runtime {
 
@@ -19,7 +20,12 @@ using model::Value;
 
 Executor::Executor(const Bundle& bundle, const RunOptions& options, Backend& backend, Operator& op,
                    EventSink& sink)
-    : bundle_(bundle), options_(options), backend_(backend), op_(op), sink_(sink), scope_(bundle, backend, flow_) {
+    : bundle_(bundle),
+      options_(options),
+      backend_(backend),
+      op_(op),
+      sink_(sink),
+      scope_(bundle, backend, flow_) {
   injection_used_.assign(options.injections.size(), false);
   step_mode_ = options.step;
   for (const Param& f : bundle.flow) {
@@ -38,12 +44,17 @@ Outcome Executor::AbortRun(const std::string& reason) {
 RunResult Executor::Run() {
   RunResult result;
   Event start(now(), "run");
-  start.Text("bundle", bundle_.name).Text("backend", backend_.name()).Text("source_hash", bundle_.source_hash);
+  start.Text("bundle", bundle_.name)
+      .Text("backend", backend_.name())
+      .Text("source_hash", bundle_.source_hash);
   start.Number("rate", 1.0 / backend_.dt());
   Emit(start);
   if (backend_.runs_programs()) {
     ProgramResult p = backend_.RunProgram();
-    Emit(Event(now(), "program").Flag("ok", p.ok).Text("message", p.message).Number("bytes", static_cast<double>(p.bytes_sent)));
+    Emit(Event(now(), "program")
+             .Flag("ok", p.ok)
+             .Text("message", p.message)
+             .Number("bytes", static_cast<double>(p.bytes_sent)));
     result.success = p.ok;
     result.outcome = p.ok ? "success" : kAborted;
     result.reason = p.ok ? "" : p.message;
@@ -61,7 +72,9 @@ RunResult Executor::Run() {
       break;
     }
     result.final_node = node->name;
-    Emit(Event(now(), "node").Text("node", node->name).Text("kind", node->task.empty() ? "" : "task"));
+    Emit(Event(now(), "node")
+             .Text("node", node->name)
+             .Text("kind", node->task.empty() ? "" : "task"));
     std::string next;
     if (node->kind == WorkflowNode::Kind::kTask) {
       Outcome o = RunTask(*bundle_.FindTask(node->task));
@@ -109,8 +122,9 @@ RunResult Executor::Run() {
   result.taught = taught_;
   for (size_t i = 0; i < options_.injections.size(); ++i) {
     if (!injection_used_[i]) {
-      result.warnings.push_back("--inject " + options_.injections[i].text + " never fired: no state " +
-                                Quote(options_.injections[i].state) + " was entered");
+      result.warnings.push_back("--inject " + options_.injections[i].text +
+                                " never fired: no state " + Quote(options_.injections[i].state) +
+                                " was entered");
     }
   }
   EmitEnd(result);
@@ -142,13 +156,17 @@ void Executor::EmitEnd(const RunResult& r) {
 Outcome Executor::RunTask(const Task& task) {
   task_ = &task;
   scope_.SetTask(&task);
-  Emit(Event(now(), "task").Text("task", task.name).Text("skill", task.skill).Text("type", task.type));
+  Emit(Event(now(), "task")
+           .Text("task", task.name)
+           .Text("skill", task.skill)
+           .Text("type", task.type));
   for (const Param& p : task.params) {
     Event e(now(), "param");
     e.Text("task", task.name).Text("name", p.name).Text("source", p.source).Text("unit", p.unit);
     if (!p.set.empty()) e.Text("set", p.set);
     std::string error;
-    std::optional<Value> v = p.teach && options_.teach && !p.value ? std::nullopt : scope_.Param(p.name, &error);
+    std::optional<Value> v =
+        p.teach && options_.teach && !p.value ? std::nullopt : scope_.Param(p.name, &error);
     if (v) {
       e.json["value"] = ValueJson(*v);
     } else if (p.value && p.value->is_expr()) {
@@ -184,7 +202,10 @@ Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
       // An enclosing block is preempting: a wired `preempted` runs its handler state (with the
       // enclosing observers off), then this FSM is left.
       if (const Transition* t = fsm.FindTransition(state->name, kPreempted)) {
-        Emit(Event(now(), "transition").Text("from", parent + "/" + state->name).Text("on", kPreempted).Text("to", t->to));
+        Emit(Event(now(), "transition")
+                 .Text("from", parent + "/" + state->name)
+                 .Text("on", kPreempted)
+                 .Text("to", t->to));
         std::vector<bool> saved;
         for (Level& l : levels_) {
           saved.push_back(l.suspended);
@@ -196,7 +217,8 @@ Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
           Outcome h = RunState(*handler, fsm, parent, &t->configure);
           if (h.abort_run) return h;
         }
-        for (size_t i = 0; i < saved.size() && i < levels_.size(); ++i) levels_[i].suspended = saved[i];
+        for (size_t i = 0; i < saved.size() && i < levels_.size(); ++i)
+          levels_[i].suspended = saved[i];
       }
       return o;
     }
@@ -217,9 +239,13 @@ Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
   return AbortRun("no state to run");  // unreachable after validation
 }
 
-bool Executor::FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent, Outcome* failed) {
+bool Executor::FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent,
+                                Outcome* failed) {
   (void)fsm;
-  Emit(Event(now(), "transition").Text("from", parent + "/" + t.from).Text("on", t.on).Text("to", t.to));
+  Emit(Event(now(), "transition")
+           .Text("from", parent + "/" + t.from)
+           .Text("on", t.on)
+           .Text("to", t.to));
   for (const Call& c : t.calls) {
     std::string result = RunCall(c, parent + "/" + t.from);
     if (result == "interrupted" && pending_abort_) {
@@ -228,8 +254,11 @@ bool Executor::FollowTransition(const Fsm& fsm, const Transition& t, const std::
     }
     if (result != "done") {
       failed->name = kAborted;
-      failed->reason = c.call + " call failed (" + result + ") in the transition " + t.from + " -> " + t.to;
-      Emit(Event(now(), "error").Text("path", parent + "/" + t.from).Text("message", failed->reason));
+      failed->reason =
+          c.call + " call failed (" + result + ") in the transition " + t.from + " -> " + t.to;
+      Emit(Event(now(), "error")
+               .Text("path", parent + "/" + t.from)
+               .Text("message", failed->reason));
       return false;
     }
   }
@@ -240,7 +269,8 @@ long Executor::TaskHand() {
   if (!task_ || !task_->FindParam("hand")) return 0;
   std::optional<Value> v = scope_.Param("hand");
   if (!v) return 0;
-  return v->type.kind == model::ValueKind::kInt ? v->i : static_cast<long>(v->AsNumber().value_or(0));
+  return v->type.kind == model::ValueKind::kInt ? v->i
+                                                : static_cast<long>(v->AsNumber().value_or(0));
 }
 
 std::string Executor::RunCall(const Call& call, const std::string& path) {

@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "run_scope.h"
 #include "tcc/runtime/executor.h"
+
+#include "run_scope.h"
 
 namespace tcc::runtime {
 
@@ -51,18 +52,20 @@ class Executor {
   // Workflow and tasks (executor.cpp).
   Outcome RunTask(const Task& task);
   Outcome RunFsm(const Fsm& fsm, const std::string& parent);
-  Outcome RunState(const State& s, const Fsm& fsm, const std::string& parent, const Config* overrides);
+  Outcome RunState(const State& s, const Fsm& fsm, const std::string& parent,
+                   const Config* overrides);
   Outcome RunBlockOnce(const State& s, const std::string& path, const Config* overrides);
   Outcome RunActivity(const State& s, const std::string& path, const Config* overrides);
   Outcome RunDialog(const State& s, const std::string& path, const std::string& question);
-  bool FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent, Outcome* failed);
+  bool FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent,
+                        Outcome* failed);
   std::string RunCall(const Call& call, const std::string& path);
   /// The task's `hand` parameter (which arm), 0 when it has none.
   long TaskHand();
-  bool EvaluateConfig(const State& s, const Config* overrides, std::map<std::string, model::Value>* out,
-                      std::string* error);
-  std::optional<Outcome> CheckConditions(const std::vector<Condition>& conditions, const Outcome* after,
-                                         const std::string& path);
+  bool EvaluateConfig(const State& s, const Config* overrides,
+                      std::map<std::string, model::Value>* out, std::string* error);
+  std::optional<Outcome> CheckConditions(const std::vector<Condition>& conditions,
+                                         const Outcome* after, const std::string& path);
   std::vector<const Param*> PendingTeach(const State& s, const Config* overrides) const;
   bool Teach(const Param& p, const std::string& path, Outcome* abort);
   void EmitEnd(const RunResult& r);

@@ -2,11 +2,12 @@
 // exit handler (always), postconditions; dialogs; teach-in with trial confirmation.
 #include <algorithm>
 
+#include "tcc/runtime/skills.h"
+#include "tcc/support/strings.h"
+
 #include "executor_impl.h"
 #include "json_text.h"
 #include "scope.h"
-#include "tcc/runtime/skills.h"
-#include "tcc/support/strings.h"
 
 namespace tcc::runtime {
 
@@ -24,7 +25,8 @@ std::string ConfigJson(const std::map<std::string, Value>& config) {
 
 }  // namespace
 
-Outcome Executor::RunState(const State& s, const Fsm& fsm, const std::string& parent, const Config* overrides) {
+Outcome Executor::RunState(const State& s, const Fsm& fsm, const std::string& parent,
+                           const Config* overrides) {
   (void)fsm;
   const std::string path = parent + "/" + s.name;
   if (++entries_ > options_.max_state_entries) {
@@ -40,7 +42,8 @@ Outcome Executor::RunState(const State& s, const Fsm& fsm, const std::string& pa
     last_path_ = path;
     return o;
   }
-  std::vector<const Param*> teach = options_.teach ? PendingTeach(s, overrides) : std::vector<const Param*>{};
+  std::vector<const Param*> teach =
+      options_.teach ? PendingTeach(s, overrides) : std::vector<const Param*>{};
   while (true) {
     for (const Param* p : teach) {
       if (!Teach(*p, path, &abort)) return abort;
@@ -59,15 +62,20 @@ Outcome Executor::RunState(const State& s, const Fsm& fsm, const std::string& pa
     q.choices = {"yes", "no", "abort"};
     Answer a = Ask(q);
     if (!a.error.empty()) return AbortRun(a.error);
-    Emit(Event(now(), "trial").Text("path", path).Text("answer", a.choice).Text("by", a.by).Text("outcome", o.name));
+    Emit(Event(now(), "trial")
+             .Text("path", path)
+             .Text("answer", a.choice)
+             .Text("by", a.by)
+             .Text("outcome", o.name));
     if (a.choice == "abort") return AbortRun("aborted by the user at the trial of " + path);
     if (a.choice == "yes") {
       for (const Param* p : teach) {
         std::string key = task_->name + "/" + p->name;
         taught_keys_.insert(key);
         std::optional<Value> v = scope_.Param(p->name);
-        auto it = std::find_if(taught_.begin(), taught_.end(),
-                               [&](const TaughtValue& t) { return t.task == task_->name && t.param == p->name; });
+        auto it = std::find_if(taught_.begin(), taught_.end(), [&](const TaughtValue& t) {
+          return t.task == task_->name && t.param == p->name;
+        });
         TaughtValue tv{task_->name, p->name, p->unit, v.value_or(Value{})};
         if (it != taught_.end()) {
           *it = tv;
@@ -136,7 +144,8 @@ Outcome Executor::RunActivity(const State& s, const std::string& path, const Con
     o.reason = error;
     return o;
   }
-  if (auto f = config.find("task_frame"); f != config.end()) levels_.back().task_frame = f->second.pose;
+  if (auto f = config.find("task_frame"); f != config.end())
+    levels_.back().task_frame = f->second.pose;
   Event c(now(), "config");
   c.Text("path", path);
   c.json["config"] = ConfigJson(config);
@@ -178,17 +187,22 @@ Outcome Executor::RunDialog(const State& s, const std::string& path, const std::
   q.kind = Question::Kind::kDialog;
   q.path = path;
   q.text = question;
-  q.choices = s.kind == State::Kind::kDialog ? DialogOutcomes() : std::vector<std::string>{"continue", "abort"};
+  q.choices = s.kind == State::Kind::kDialog ? DialogOutcomes()
+                                             : std::vector<std::string>{"continue", "abort"};
   Answer a = Ask(q);
   if (!a.error.empty()) return AbortRun(a.error);
-  Emit(Event(now(), "dialog").Text("path", path).Text("question", question).Text("answer", a.choice).Text("by", a.by));
+  Emit(Event(now(), "dialog")
+           .Text("path", path)
+           .Text("question", question)
+           .Text("answer", a.choice)
+           .Text("by", a.by));
   Outcome o;
   o.name = a.choice;
   return o;
 }
 
-bool Executor::EvaluateConfig(const State& s, const Config* overrides, std::map<std::string, Value>* out,
-                              std::string* error) {
+bool Executor::EvaluateConfig(const State& s, const Config* overrides,
+                              std::map<std::string, Value>* out, std::string* error) {
   const SkillInfo* info = FindAtomicSkill(s.skill);
   Config merged = s.config;
   if (overrides) {
@@ -209,10 +223,11 @@ bool Executor::EvaluateConfig(const State& s, const Config* overrides, std::map<
   return true;
 }
 
-std::optional<Outcome> Executor::CheckConditions(const std::vector<Condition>& conditions, const Outcome* after,
-                                                 const std::string& path) {
+std::optional<Outcome> Executor::CheckConditions(const std::vector<Condition>& conditions,
+                                                 const Outcome* after, const std::string& path) {
   for (const Condition& c : conditions) {
-    if (after && !c.after.empty() && std::find(c.after.begin(), c.after.end(), after->name) == c.after.end()) {
+    if (after && !c.after.empty() &&
+        std::find(c.after.begin(), c.after.end(), after->name) == c.after.end()) {
       continue;
     }
     std::string error;
@@ -223,11 +238,16 @@ std::optional<Outcome> Executor::CheckConditions(const std::vector<Condition>& c
       o.reason = error;
     } else if (v->AsNumber().value_or(0) == 0) {
       o.name = c.outcome;
-      o.reason = std::string(after ? "postcondition" : "precondition") + " '" + c.expr.expr_text + "' is false";
+      o.reason = std::string(after ? "postcondition" : "precondition") + " '" + c.expr.expr_text +
+                 "' is false";
     } else {
       continue;
     }
-    Emit(Event(now(), "condition").Text("path", path).Text("expr", c.expr.expr_text).Text("outcome", o.name).Text("reason", o.reason));
+    Emit(Event(now(), "condition")
+             .Text("path", path)
+             .Text("expr", c.expr.expr_text)
+             .Text("outcome", o.name)
+             .Text("reason", o.reason));
     return o;
   }
   return std::nullopt;
@@ -289,7 +309,9 @@ bool Executor::Teach(const Param& p, const std::string& path, Outcome* abort) {
       }
     }
     if (!v) {
-      Emit(Event(now(), "error").Text("path", path).Text("message", "teach " + p.name + ": " + error));
+      Emit(Event(now(), "error")
+               .Text("path", path)
+               .Text("message", "teach " + p.name + ": " + error));
       if (a.by != "terminal") {
         *abort = AbortRun("teach " + p.name + ": " + error);
         return false;

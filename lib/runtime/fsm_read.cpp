@@ -1,7 +1,8 @@
 // Schema-level reading of tasks and their FSMs: states (action blocks), monitors, transitions,
 // calls, pre- and postconditions.
-#include "bundle_read.h"
 #include "tcc/support/strings.h"
+
+#include "bundle_read.h"
 
 namespace tcc::runtime {
 
@@ -61,7 +62,8 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
     s->kind = State::Kind::kBlock;
     s->fsm = std::make_shared<runtime::Fsm>();
     if (depth + 1 >= kMaxBlockDepth) {
-      r_.Report(r_.style().invalid, n, "blocks nest deeper than " + std::to_string(kMaxBlockDepth) + " levels");
+      r_.Report(r_.style().invalid, n,
+                "blocks nest deeper than " + std::to_string(kMaxBlockDepth) + " levels");
     } else if (const Node* v = o.Required("fsm")) {
       Fsm(*v, s->fsm.get(), depth + 1);
     }
@@ -74,8 +76,10 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
     for (const Node& item : v->items) Monitor(item, &s->monitors.emplace_back());
   }
   if (const Node* v = o.Get("exit")) Calls(*v, &s->exit_calls);
-  if (const Node* v = o.Get("preconditions")) Conditions(*v, &s->preconditions, "precondition_failed");
-  if (const Node* v = o.Get("postconditions")) Conditions(*v, &s->postconditions, "postcondition_failed");
+  if (const Node* v = o.Get("preconditions"))
+    Conditions(*v, &s->preconditions, "precondition_failed");
+  if (const Node* v = o.Get("postconditions"))
+    Conditions(*v, &s->postconditions, "postcondition_failed");
   if (s->kind == State::Kind::kFinal && !s->monitors.empty()) {
     r_.Report(r_.style().invalid, *o.Get("monitors"), "a final state has no activity to observe");
   }
@@ -103,10 +107,14 @@ void BundleReader::Monitor(const Node& n, runtime::Monitor* m) const {
   std::string kind;
   if (!kind_node || !r_.String(*kind_node, &kind)) return;
   static const std::pair<const char*, Monitor::Kind> kKinds[] = {
-      {"reached", Monitor::Kind::kReached},        {"force_above", Monitor::Kind::kForceAbove},
-      {"torque_above", Monitor::Kind::kTorqueAbove}, {"depth_reached", Monitor::Kind::kDepthReached},
-      {"timeout", Monitor::Kind::kTimeout},        {"collision", Monitor::Kind::kCollision},
-      {"gripper", Monitor::Kind::kGripper},        {"condition", Monitor::Kind::kCondition}};
+      {"reached", Monitor::Kind::kReached},
+      {"force_above", Monitor::Kind::kForceAbove},
+      {"torque_above", Monitor::Kind::kTorqueAbove},
+      {"depth_reached", Monitor::Kind::kDepthReached},
+      {"timeout", Monitor::Kind::kTimeout},
+      {"collision", Monitor::Kind::kCollision},
+      {"gripper", Monitor::Kind::kGripper},
+      {"condition", Monitor::Kind::kCondition}};
   bool found = false;
   for (const auto& [name, k] : kKinds) {
     if (kind == name) {
@@ -120,7 +128,8 @@ void BundleReader::Monitor(const Node& n, runtime::Monitor* m) const {
     std::string guess = ClosestMatch(kind, names);
     r_.Report(r_.style().invalid, *kind_node,
               "unknown monitor kind " + Quote(kind) +
-                  (guess.empty() ? "; one of " + Join(names, ", ") : "; did you mean " + Quote(guess) + "?"));
+                  (guess.empty() ? "; one of " + Join(names, ", ")
+                                 : "; did you mean " + Quote(guess) + "?"));
     return;
   }
   auto positive = [&](const char* key, double* out) {
@@ -136,7 +145,8 @@ void BundleReader::Monitor(const Node& n, runtime::Monitor* m) const {
   switch (m->kind) {
     case Monitor::Kind::kReached:
       m->tolerance = 1e-4;
-      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &m->tolerance) && m->tolerance <= 0) {
+      if (const Node* v = o.Get("tolerance");
+          v && r_.Number(*v, &m->tolerance) && m->tolerance <= 0) {
         r_.Report(r_.style().invalid, *v, "tolerance must be positive");
       }
       break;
@@ -151,16 +161,20 @@ void BundleReader::Monitor(const Node& n, runtime::Monitor* m) const {
       positive("depth", &m->depth);
       // A guarded approach stops on contact a little inside the fit: the depth counts from there.
       m->tolerance = kDepthTolerance;
-      if (const Node* v = o.Get("tolerance"); v && r_.Number(*v, &m->tolerance) && m->tolerance < 0) {
+      if (const Node* v = o.Get("tolerance");
+          v && r_.Number(*v, &m->tolerance) && m->tolerance < 0) {
         r_.Report(r_.style().invalid, *v, "tolerance cannot be negative");
       }
       break;
-    case Monitor::Kind::kTimeout: positive("seconds", &m->seconds); break;
-    case Monitor::Kind::kCollision: break;
+    case Monitor::Kind::kTimeout:
+      positive("seconds", &m->seconds);
+      break;
+    case Monitor::Kind::kCollision:
+      break;
     case Monitor::Kind::kGripper:
-      if (const Node* v = o.Required("state"); v && r_.String(*v, &m->gripper_state) &&
-                                               m->gripper_state != "open" && m->gripper_state != "closed" &&
-                                               m->gripper_state != "failed") {
+      if (const Node* v = o.Required("state");
+          v && r_.String(*v, &m->gripper_state) && m->gripper_state != "open" &&
+          m->gripper_state != "closed" && m->gripper_state != "failed") {
         r_.Report(r_.style().invalid, *v, "gripper state must be open, closed or failed");
       }
       break;
@@ -191,13 +205,15 @@ void BundleReader::Calls(const Node& n, std::vector<Call>* out) const {
     if (!o.ok()) continue;
     Call c;
     c.loc = item.loc;
-    if (const Node* v = o.Required("call"); v && r_.Name(*v, &c.call) && c.call != "gripper" && c.call != "tool") {
+    if (const Node* v = o.Required("call");
+        v && r_.Name(*v, &c.call) && c.call != "gripper" && c.call != "tool") {
       r_.Report(r_.style().invalid, *v, "unknown call " + Quote(c.call) + "; one of gripper, tool");
       continue;
     }
     if (const Node* args = o.Get("args")) {
       if (!args->is_mapping()) {
-        r_.Report(r_.style().wrong_type, *args, "expected an object, not " + WithArticle(args->KindName()));
+        r_.Report(r_.style().wrong_type, *args,
+                  "expected an object, not " + WithArticle(args->KindName()));
         continue;
       }
       for (size_t i = 0; i < args->keys.size(); ++i) {
@@ -205,7 +221,8 @@ void BundleReader::Calls(const Node& n, std::vector<Call>* out) const {
         CallArg a;
         double d;
         if (!v.is_scalar()) {
-          r_.Report(r_.style().wrong_type, v, "expected a number or a string, not " + WithArticle(v.KindName()));
+          r_.Report(r_.style().wrong_type, v,
+                    "expected a number or a string, not " + WithArticle(v.KindName()));
           continue;
         }
         a.text = v.scalar;
@@ -219,7 +236,8 @@ void BundleReader::Calls(const Node& n, std::vector<Call>* out) const {
   }
 }
 
-void BundleReader::Conditions(const Node& n, std::vector<Condition>* out, const char* default_outcome) const {
+void BundleReader::Conditions(const Node& n, std::vector<Condition>* out,
+                              const char* default_outcome) const {
   if (!r_.ExpectSequence(n)) return;
   for (const Node& item : n.items) {
     Condition c;

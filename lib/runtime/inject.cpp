@@ -1,16 +1,17 @@
 // Fault-injection specs (--inject KIND@STATE[+SECONDS]), state paths, and Execute().
 #include <cstdlib>
 
-#include "executor_impl.h"
 #include "tcc/support/strings.h"
+
+#include "executor_impl.h"
 
 namespace tcc::runtime {
 
 namespace {
 
 constexpr std::pair<FaultKind, const char*> kFaults[] = {
-    {FaultKind::kTimeout, "timeout"},           {FaultKind::kCollision, "collision"},
-    {FaultKind::kForceSpike, "force_spike"},    {FaultKind::kSensorDropout, "sensor_dropout"},
+    {FaultKind::kTimeout, "timeout"},          {FaultKind::kCollision, "collision"},
+    {FaultKind::kForceSpike, "force_spike"},   {FaultKind::kSensorDropout, "sensor_dropout"},
     {FaultKind::kGripperFail, "gripper_fail"}, {FaultKind::kUserAbort, "user_abort"}};
 
 void CollectPaths(const Fsm& fsm, const std::string& parent, std::vector<std::string>* out) {
@@ -48,8 +49,9 @@ std::string ParseInjection(std::string_view text, Injection* out) {
   for (const auto& [k, name] : kFaults) kinds.push_back(name);
   if (!ParseFaultKind(kind, &out->kind)) {
     std::string guess = ClosestMatch(kind, kinds);
-    return "unknown fault " + Quote(kind) + (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)") +
-           "; one of " + Join(kinds, ", ");
+    return "unknown fault " + Quote(kind) +
+           (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)") + "; one of " +
+           Join(kinds, ", ");
   }
   std::string rest(text.substr(at + 1));
   size_t plus = rest.find('+');

@@ -24,10 +24,14 @@ std::vector<double> PoseNumbers(const model::Pose& p) {
 std::string ValueJson(const model::Value& v) {
   using model::ValueKind;
   switch (v.type.kind) {
-    case ValueKind::kBool: return v.b ? "true" : "false";
-    case ValueKind::kInt: return std::to_string(v.i);
-    case ValueKind::kScalar: return JsonNumber(v.s);
-    case ValueKind::kVec3: return JsonNumbers({v.v.x(), v.v.y(), v.v.z()});
+    case ValueKind::kBool:
+      return v.b ? "true" : "false";
+    case ValueKind::kInt:
+      return std::to_string(v.i);
+    case ValueKind::kScalar:
+      return JsonNumber(v.s);
+    case ValueKind::kVec3:
+      return JsonNumbers({v.v.x(), v.v.y(), v.v.z()});
     case ValueKind::kRotation: {
       Eigen::Quaterniond q(v.r);
       return JsonNumbers({q.x(), q.y(), q.z(), q.w()});
@@ -35,7 +39,8 @@ std::string ValueJson(const model::Value& v) {
     case ValueKind::kPose: {
       const model::Pose& p = v.pose;
       return "{\"position\":" + JsonNumbers({p.position.x(), p.position.y(), p.position.z()}) +
-             ",\"quaternion\":" + JsonNumbers({p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) + "}";
+             ",\"quaternion\":" +
+             JsonNumbers({p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()}) + "}";
     }
     case ValueKind::kString:
       return JsonQuote(v.str);

@@ -6,11 +6,17 @@
 
 namespace tcc::runtime {
 
-const ReadStyle kBundleStyle{DiagCode::kBundleMissingField, DiagCode::kBundleWrongType,
-                             DiagCode::kBundleInvalidValue, DiagCode::kBundleUnknownKey, true,
+const ReadStyle kBundleStyle{DiagCode::kBundleMissingField,
+                             DiagCode::kBundleWrongType,
+                             DiagCode::kBundleInvalidValue,
+                             DiagCode::kBundleUnknownKey,
+                             true,
                              false};
-const ReadStyle kInputStyle{DiagCode::kRunnerInputInvalid, DiagCode::kRunnerInputInvalid,
-                            DiagCode::kRunnerInputInvalid, DiagCode::kRunnerInputInvalid, false,
+const ReadStyle kInputStyle{DiagCode::kRunnerInputInvalid,
+                            DiagCode::kRunnerInputInvalid,
+                            DiagCode::kRunnerInputInvalid,
+                            DiagCode::kRunnerInputInvalid,
+                            false,
                             true};
 
 std::string PointerOf(const Node& n) { return n.loc.path; }
@@ -134,7 +140,8 @@ bool Reader::Pose(const Node& n, model::Pose* out) const {
     int forms = (o.Get("quaternion") != nullptr) + (o.Get("rpy") != nullptr) +
                 (o.Get("axis") != nullptr || o.Get("angle") != nullptr);
     if (forms > 1) {
-      Report(style_.invalid, n, "give the rotation as one of 'rpy', 'axis' with 'angle', or 'quaternion'");
+      Report(style_.invalid, n,
+             "give the rotation as one of 'rpy', 'axis' with 'angle', or 'quaternion'");
       return false;
     }
     if (const Node* q = o.Get("quaternion")) {
@@ -159,7 +166,8 @@ bool Reader::Pose(const Node& n, model::Pose* out) const {
       const Node* g = o.Required("angle");
       model::Vec3 axis;
       double angle = 0;
-      if (!a || !g || !Direction(*a, &axis) || !Number(*g, &angle, model::dim::kAngle)) return false;
+      if (!a || !g || !Direction(*a, &axis) || !Number(*g, &angle, model::dim::kAngle))
+        return false;
       p = model::Pose::FromAxisAngle(p.position, axis, angle);
     }
     if (good) *out = p;
@@ -174,7 +182,8 @@ bool Reader::Pose(const Node& n, model::Pose* out) const {
   if (!Vec3(*pos, &p.position)) return false;
   if (!ExpectSequence(*quat)) return false;
   if (quat->size() != 4) {
-    Report(style_.invalid, *quat, "a quaternion has 4 numbers [x, y, z, w], not " + std::to_string(quat->size()));
+    Report(style_.invalid, *quat,
+           "a quaternion has 4 numbers [x, y, z, w], not " + std::to_string(quat->size()));
     return false;
   }
   double c[4];
@@ -184,7 +193,8 @@ bool Reader::Pose(const Node& n, model::Pose* out) const {
   Eigen::Quaterniond q(c[3], c[0], c[1], c[2]);
   double norm = q.norm();
   if (std::abs(norm - 1) > 1e-6) {
-    Report(style_.invalid, *quat, "the quaternion is not a unit quaternion (norm " + FormatSignificant(norm, 6) + ")");
+    Report(style_.invalid, *quat,
+           "the quaternion is not a unit quaternion (norm " + FormatSignificant(norm, 6) + ")");
     if (norm < 1e-9) return false;
   }
   p.rotation = q.normalized();

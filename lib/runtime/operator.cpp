@@ -1,19 +1,26 @@
 // Answering questions automatically (--auto) or from an answers file (--answers).
+#include "tcc/runtime/operator.h"
+
 #include <algorithm>
 
-#include "node_read.h"
-#include "tcc/runtime/operator.h"
 #include "tcc/support/strings.h"
+
+#include "node_read.h"
 
 namespace tcc::runtime {
 
 std::string_view QuestionKindName(Question::Kind kind) {
   switch (kind) {
-    case Question::Kind::kDialog: return "dialog";
-    case Question::Kind::kTeach: return "teach";
-    case Question::Kind::kTrial: return "trial";
-    case Question::Kind::kPause: return "pause";
-    case Question::Kind::kStep: return "step";
+    case Question::Kind::kDialog:
+      return "dialog";
+    case Question::Kind::kTeach:
+      return "teach";
+    case Question::Kind::kTrial:
+      return "trial";
+    case Question::Kind::kPause:
+      return "pause";
+    case Question::Kind::kStep:
+      return "step";
   }
   return "?";
 }
@@ -22,13 +29,22 @@ Answer AutoOperator::Ask(const Question& q) {
   Answer a;
   a.by = "auto";
   switch (q.kind) {
-    case Question::Kind::kDialog: a.choice = "continue"; break;
-    case Question::Kind::kTrial: a.choice = "yes"; break;
-    case Question::Kind::kPause: a.choice = "resume"; break;
-    case Question::Kind::kStep: a.choice = "step"; break;
+    case Question::Kind::kDialog:
+      a.choice = "continue";
+      break;
+    case Question::Kind::kTrial:
+      a.choice = "yes";
+      break;
+    case Question::Kind::kPause:
+      a.choice = "resume";
+      break;
+    case Question::Kind::kStep:
+      a.choice = "step";
+      break;
     case Question::Kind::kTeach:
       a.choice = "value";
-      if (!q.current) a.error = "--auto cannot teach " + q.param + ": it has no value; give one in --answers";
+      if (!q.current)
+        a.error = "--auto cannot teach " + q.param + ": it has no value; give one in --answers";
       break;
   }
   return a;
@@ -37,18 +53,26 @@ Answer AutoOperator::Ask(const Question& q) {
 Answer ScriptedOperator::Ask(const Question& q) {
   std::deque<AnswerEntry>* list = nullptr;
   switch (q.kind) {
-    case Question::Kind::kDialog: list = &answers_.dialogs; break;
-    case Question::Kind::kTeach: list = &answers_.teach; break;
-    case Question::Kind::kTrial: list = &answers_.trials; break;
+    case Question::Kind::kDialog:
+      list = &answers_.dialogs;
+      break;
+    case Question::Kind::kTeach:
+      list = &answers_.teach;
+      break;
+    case Question::Kind::kTrial:
+      list = &answers_.trials;
+      break;
     case Question::Kind::kPause:
-    case Question::Kind::kStep: list = &answers_.steps; break;
+    case Question::Kind::kStep:
+      list = &answers_.steps;
+      break;
   }
   if (list->empty()) {
     if (fallback_) return fallback_->Ask(q);
     Answer a;
     a.by = "answers";
-    a.error = "the answers file has no " + std::string(QuestionKindName(q.kind)) + " answer left for " + q.path +
-              " (" + q.text + ")";
+    a.error = "the answers file has no " + std::string(QuestionKindName(q.kind)) +
+              " answer left for " + q.path + " (" + q.text + ")";
     return a;
   }
   AnswerEntry e = list->front();
@@ -56,12 +80,13 @@ Answer ScriptedOperator::Ask(const Question& q) {
   Answer a;
   a.by = "answers";
   if (!e.state.empty() && !PathMatches(q.path, e.state)) {
-    a.error = "the answers file's next " + std::string(QuestionKindName(q.kind)) + " answer is for " + e.state +
-              ", but " + q.path + " asks";
+    a.error = "the answers file's next " + std::string(QuestionKindName(q.kind)) +
+              " answer is for " + e.state + ", but " + q.path + " asks";
     return a;
   }
   if (!e.param.empty() && e.param != q.param) {
-    a.error = "the answers file's next teach answer is for " + e.param + ", but " + q.param + " is asked for";
+    a.error = "the answers file's next teach answer is for " + e.param + ", but " + q.param +
+              " is asked for";
     return a;
   }
   if (q.kind == Question::Kind::kTeach) {
@@ -117,7 +142,8 @@ std::optional<AnswersFile> ReadAnswers(const model::Node& root, DiagnosticEngine
         answer = m.Get(l.choices.empty() ? "value" : "answer");
         if (!answer) answer = m.Get("answer");
         if (!answer) {
-          r.Report(DiagCode::kRunnerInputInvalid, item, std::string("missing field '") + (l.choices.empty() ? "value" : "answer") + "'");
+          r.Report(DiagCode::kRunnerInputInvalid, item,
+                   std::string("missing field '") + (l.choices.empty() ? "value" : "answer") + "'");
           continue;
         }
         if (const Node* s = m.Get("state")) r.String(*s, &e.state);
@@ -129,9 +155,11 @@ std::optional<AnswersFile> ReadAnswers(const model::Node& root, DiagnosticEngine
       } else if (!r.String(*answer, &e.answer)) {
         continue;
       }
-      if (!l.choices.empty() && std::find(l.choices.begin(), l.choices.end(), e.answer) == l.choices.end()) {
+      if (!l.choices.empty() &&
+          std::find(l.choices.begin(), l.choices.end(), e.answer) == l.choices.end()) {
         r.Report(DiagCode::kRunnerInputInvalid, *answer,
-                 std::string(l.key) + " answer " + Quote(e.answer) + " is not one of " + Join(l.choices, ", "));
+                 std::string(l.key) + " answer " + Quote(e.answer) + " is not one of " +
+                     Join(l.choices, ", "));
         continue;
       }
       l.list->push_back(e);

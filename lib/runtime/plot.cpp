@@ -15,7 +15,8 @@ namespace tcc::runtime {
 namespace {
 
 constexpr double kWidth = 960, kLeft = 70, kRight = 100, kTop = 46, kPanel = 210, kGap = 40;
-constexpr const char* kColors[6] = {"#d62728", "#2ca02c", "#1f77b4", "#ff7f0e", "#9467bd", "#17becf"};
+constexpr const char* kColors[6] = {"#d62728", "#2ca02c", "#1f77b4",
+                                    "#ff7f0e", "#9467bd", "#17becf"};
 constexpr const char* kNames[6] = {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"};
 
 std::string F(double x) { return FormatFixed(x, 2); }
@@ -66,8 +67,9 @@ std::string RenderForcePlot(const std::vector<Event>& events, const PlotOptions&
   auto x = [&](double t) { return kLeft + (t - t0) / (t1 - t0) * plot_w; };
   std::string svg;
   const double height = kTop + 2 * kPanel + kGap + 50;
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + F(kWidth) + "\" height=\"" + F(height) +
-         "\" viewBox=\"0 0 " + F(kWidth) + " " + F(height) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + F(kWidth) + "\" height=\"" +
+         F(height) + "\" viewBox=\"0 0 " + F(kWidth) + " " + F(height) +
+         "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"" + F(kLeft) + "\" y=\"20\" font-size=\"14\">" +
          XmlEscape(o.title.empty() ? "Measured forces and torques" : o.title) + "</text>\n";
@@ -85,18 +87,20 @@ std::string RenderForcePlot(const std::vector<Event>& events, const PlotOptions&
     lo = std::floor(lo / step) * step;
     hi = std::ceil(hi / step) * step;
     auto y = [&](double v) { return top + kPanel - (v - lo) / (hi - lo) * kPanel; };
-    svg += "<rect x=\"" + F(kLeft) + "\" y=\"" + F(top) + "\" width=\"" + F(plot_w) + "\" height=\"" + F(kPanel) +
-           "\" fill=\"none\" stroke=\"#444\"/>\n";
+    svg += "<rect x=\"" + F(kLeft) + "\" y=\"" + F(top) + "\" width=\"" + F(plot_w) +
+           "\" height=\"" + F(kPanel) + "\" fill=\"none\" stroke=\"#444\"/>\n";
     for (double v = lo; v <= hi + step / 2; v += step) {
-      svg += "<line x1=\"" + F(kLeft) + "\" x2=\"" + F(kLeft + plot_w) + "\" y1=\"" + F(y(v)) + "\" y2=\"" + F(y(v)) +
-             "\" stroke=\"#ddd\"/><text x=\"" + F(kLeft - 6) + "\" y=\"" + F(y(v) + 4) + "\" text-anchor=\"end\">" +
+      svg += "<line x1=\"" + F(kLeft) + "\" x2=\"" + F(kLeft + plot_w) + "\" y1=\"" + F(y(v)) +
+             "\" y2=\"" + F(y(v)) + "\" stroke=\"#ddd\"/><text x=\"" + F(kLeft - 6) + "\" y=\"" +
+             F(y(v) + 4) + "\" text-anchor=\"end\">" +
              FormatSignificant(std::abs(v) < step * 1e-6 ? 0 : v, 4) + "</text>\n";
     }
-    svg += "<text transform=\"translate(16 " + F(top + kPanel / 2) + ") rotate(-90)\" text-anchor=\"middle\">" +
+    svg += "<text transform=\"translate(16 " + F(top + kPanel / 2) +
+           ") rotate(-90)\" text-anchor=\"middle\">" +
            std::string(panel == 0 ? "force (N)" : "torque (N*m)") + "</text>\n";
     for (const auto& [t, name] : marks) {
-      svg += "<line x1=\"" + F(x(t)) + "\" x2=\"" + F(x(t)) + "\" y1=\"" + F(top) + "\" y2=\"" + F(top + kPanel) +
-             "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+      svg += "<line x1=\"" + F(x(t)) + "\" x2=\"" + F(x(t)) + "\" y1=\"" + F(top) + "\" y2=\"" +
+             F(top + kPanel) + "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
       if (panel == 0) {
         svg += "<text transform=\"translate(" + F(x(t) + 3) + " " + F(top + 4) +
                ") rotate(90)\" fill=\"#666\" font-size=\"9\">" + XmlEscape(name) + "</text>\n";
@@ -121,19 +125,23 @@ std::string RenderForcePlot(const std::vector<Event>& events, const PlotOptions&
         points += F(x(std::min(tmin, tmax))) + "," + F(y(first)) + " ";
         if (mx != mn) points += F(x(std::max(tmin, tmax))) + "," + F(y(second)) + " ";
       }
-      svg += "<polyline fill=\"none\" stroke=\"" + std::string(kColors[i]) + "\" stroke-width=\"1.2\" points=\"" + points + "\"/>\n";
+      svg += "<polyline fill=\"none\" stroke=\"" + std::string(kColors[i]) +
+             "\" stroke-width=\"1.2\" points=\"" + points + "\"/>\n";
       double ly = top + 14 + 16 * (i - 3 * panel);
-      svg += "<line x1=\"" + F(kLeft + plot_w + 12) + "\" x2=\"" + F(kLeft + plot_w + 32) + "\" y1=\"" + F(ly - 4) + "\" y2=\"" +
-             F(ly - 4) + "\" stroke=\"" + kColors[i] + "\" stroke-width=\"2\"/><text x=\"" + F(kLeft + plot_w + 38) + "\" y=\"" +
-             F(ly) + "\">" + kNames[i] + "</text>\n";
+      svg += "<line x1=\"" + F(kLeft + plot_w + 12) + "\" x2=\"" + F(kLeft + plot_w + 32) +
+             "\" y1=\"" + F(ly - 4) + "\" y2=\"" + F(ly - 4) + "\" stroke=\"" + kColors[i] +
+             "\" stroke-width=\"2\"/><text x=\"" + F(kLeft + plot_w + 38) + "\" y=\"" + F(ly) +
+             "\">" + kNames[i] + "</text>\n";
     }
   }
   const double axis_y = kTop + 2 * kPanel + kGap;
   const double tstep = NiceStep(t1 - t0, 10);
   for (double t = std::ceil(t0 / tstep) * tstep; t <= t1 + 1e-9; t += tstep) {
-    svg += "<text x=\"" + F(x(t)) + "\" y=\"" + F(axis_y + 16) + "\" text-anchor=\"middle\">" + FormatSignificant(t, 6) + "</text>\n";
+    svg += "<text x=\"" + F(x(t)) + "\" y=\"" + F(axis_y + 16) + "\" text-anchor=\"middle\">" +
+           FormatSignificant(t, 6) + "</text>\n";
   }
-  svg += "<text x=\"" + F(kLeft + plot_w / 2) + "\" y=\"" + F(axis_y + 36) + "\" text-anchor=\"middle\">time (s)</text>\n";
+  svg += "<text x=\"" + F(kLeft + plot_w / 2) + "\" y=\"" + F(axis_y + 36) +
+         "\" text-anchor=\"middle\">time (s)</text>\n";
   svg += "</svg>\n";
   return svg;
 }

@@ -47,7 +47,9 @@ std::optional<Value> RunScope::Param(const std::string& name, std::string* error
     evaluating_.erase(name);
     return v;
   }
-  if (error) *error = "parameter '" + name + "' has no value" + (p->teach ? " (it is taught: run with --teach)" : "");
+  if (error)
+    *error = "parameter '" + name + "' has no value" +
+             (p->teach ? " (it is taught: run with --teach)" : "");
   return std::nullopt;
 }
 
@@ -121,10 +123,12 @@ std::optional<Value> RunScope::Eval(const BValue& b, std::string* error) {
     return std::nullopt;
   }
   std::string why;
-  std::optional<Value> v =
-      model::EvalExpr(*b.expr, [this](std::string_view n) { return Lookup(n); }, model::Dialect::kTcc, &why);
+  std::optional<Value> v = model::EvalExpr(
+      *b.expr, [this](std::string_view n) { return Lookup(n); }, model::Dialect::kTcc, &why);
   if (!v) {
-    if (error) *error = "cannot evaluate '" + b.expr_text + "'" + (why.empty() ? ": a name has no value yet" : ": " + why);
+    if (error)
+      *error = "cannot evaluate '" + b.expr_text + "'" +
+               (why.empty() ? ": a name has no value yet" : ": " + why);
     return std::nullopt;
   }
   if (std::optional<Value> c = Coerced(*v, b.type)) return c;

@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "node_read.h"
 #include "tcc/model/expr_lang.h"
 #include "tcc/runtime/bundle.h"
+
+#include "node_read.h"
 
 namespace tcc::runtime {
 

@@ -3,32 +3,35 @@
 
 #include <random>
 
+#include "tcc/runtime/sim.h"
+
 #include "contact.h"
 #include "motion.h"
-#include "tcc/runtime/sim.h"
 
 namespace tcc::runtime {
 
 /// Simulation constants (spec/runtime.md "Simulation").
 struct SimConstants {
-  double feeder_clearance = 0.05;  // m: a part from the feeder joins the cell this far from its start
-  double grasp_tolerance = 0.005;  // m: a closing gripper grasps a part whose grasp point is this near
-  double gripper_time = 0.25;      // s
-  double tool_change_time = 1.0;   // s
-  double recognize_time = 0.5;     // s
-  double angular_speed = 1.5;      // rad/s for the rotation part of moves
-  double angular_acceleration = 3; // rad/s^2
-  double stop_deceleration = 10;   // m/s^2 in exit handlers (a protective stop)
-  double guarded_speed = 0.01;     // m/s default of guarded_cartesian
-  double damping = 0.002;          // (m/s)/N default of the force controller
-  double dither_frequency = 2;     // Hz
-  double dither_engagement = 2e-3; // m of engagement over which the walls take the dither
-  double screw_run_torque = 0.05;  // N*m while the screw runs down
-  double screw_seat_stiffness = 5; // N*m/rad once seated
-  double screw_pitch = 7e-4;       // m per turn
-  double screw_turns = 5;          // turns to seat when the geometry gives no depth
-  double spike_factor = 1.5;       // force_spike: this times the robot's max_force
-  double spike_time = 0.005;       // s
+  double feeder_clearance =
+      0.05;  // m: a part from the feeder joins the cell this far from its start
+  double grasp_tolerance =
+      0.005;                   // m: a closing gripper grasps a part whose grasp point is this near
+  double gripper_time = 0.25;  // s
+  double tool_change_time = 1.0;    // s
+  double recognize_time = 0.5;      // s
+  double angular_speed = 1.5;       // rad/s for the rotation part of moves
+  double angular_acceleration = 3;  // rad/s^2
+  double stop_deceleration = 10;    // m/s^2 in exit handlers (a protective stop)
+  double guarded_speed = 0.01;      // m/s default of guarded_cartesian
+  double damping = 0.002;           // (m/s)/N default of the force controller
+  double dither_frequency = 2;      // Hz
+  double dither_engagement = 2e-3;  // m of engagement over which the walls take the dither
+  double screw_run_torque = 0.05;   // N*m while the screw runs down
+  double screw_seat_stiffness = 5;  // N*m/rad once seated
+  double screw_pitch = 7e-4;        // m per turn
+  double screw_turns = 5;           // turns to seat when the geometry gives no depth
+  double spike_factor = 1.5;        // force_spike: this times the robot's max_force
+  double spike_time = 0.005;        // s
 };
 
 class SimBackend : public Backend {
@@ -75,8 +78,8 @@ class SimBackend : public Backend {
   std::vector<bool> missing_;
   int held_ = -1;
   std::vector<bool> in_feeder_;  // see InFeeder
-  std::vector<int> steadied_;  // parts another hand holds in place (Activity::hand)
-  model::Pose grip_;  // the held part in the TCP frame
+  std::vector<int> steadied_;    // parts another hand holds in place (Activity::hand)
+  model::Pose grip_;             // the held part in the TCP frame
   Sensors s_;
   size_t cycles_ = 0;
 

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "tcc/support/strings.h"
+
 #include "node_read.h"
 #include "sim_backend.h"
-#include "tcc/support/strings.h"
 
 namespace tcc::runtime {
 
@@ -22,7 +23,8 @@ void SimBackend::UpdateSensors(double t) {
   contact_result_ = ContactResult{};
   bool screwing = mode_ == Mode::kScrew;
   if (held_ >= 0 && in_feeder_[held_] &&
-      (part_pose_[held_].position - bundle_.parts[held_].start.position).norm() > k_.feeder_clearance) {
+      (part_pose_[held_].position - bundle_.parts[held_].start.position).norm() >
+          k_.feeder_clearance) {
     in_feeder_[held_] = false;  // out of the feeder: from now on it touches what it meets
   }
   if (held_ >= 0 && !screwing && !in_feeder_[held_]) {
@@ -59,10 +61,12 @@ void SimBackend::UpdateSensors(double t) {
     force += (vel_.norm() > 1e-9 ? Vec3(vel_.normalized()) : Vec3(-Vec3::UnitZ())) * f;
   }
   bool phantom = s_.time <= phantom_until_;
-  if (phantom) force += (vel_.norm() > 1e-9 ? Vec3(vel_.normalized()) : Vec3(-Vec3::UnitZ())) * 50.0;
+  if (phantom)
+    force += (vel_.norm() > 1e-9 ? Vec3(vel_.normalized()) : Vec3(-Vec3::UnitZ())) * 50.0;
   // A contact that pushes against the motion; a part lifted off its support is not a collision.
   bool opposing = contact_result_.force.dot(vel_) < 0;
-  s_.collision = phantom || (s_.in_contact && opposing && act_.skill == "move_cartesian" && held_ >= 0);
+  s_.collision =
+      phantom || (s_.in_contact && opposing && act_.skill == "move_cartesian" && held_ >= 0);
   s_.collision_with.clear();
   if (phantom) {
     s_.collision_with = "an injected obstacle";
@@ -95,7 +99,8 @@ std::string SimBackend::Completion(double t) {
       if (skill == "cylinder_insert" && (s_.tcp.position - start_position_).dot(axis_) >= length_) {
         return "inserted";
       }
-      if (skill == "press" && s_.wrench_valid && f_axis >= 0.95 * std::abs(f_des_)) return "pressed";
+      if (skill == "press" && s_.wrench_valid && f_axis >= 0.95 * std::abs(f_des_))
+        return "pressed";
       if (t >= timeout_) return "timeout";
       return "";
     case Mode::kScrew:
@@ -108,7 +113,8 @@ std::string SimBackend::Completion(double t) {
         return FinishTimed();
       }
       return "";
-    default: return "";
+    default:
+      return "";
   }
 }
 
@@ -138,7 +144,8 @@ std::string SimBackend::Str(const Activity& a, const char* key) {
 double SimBackend::Num(const Activity& a, const char* key, double fallback) {
   auto it = a.config.find(key);
   if (it == a.config.end()) return fallback;
-  return it->second.type.kind == model::ValueKind::kInt ? static_cast<double>(it->second.i) : it->second.s;
+  return it->second.type.kind == model::ValueKind::kInt ? static_cast<double>(it->second.i)
+                                                        : it->second.s;
 }
 
 std::string SimBackend::Grip(bool close) {
@@ -169,7 +176,8 @@ std::string SimBackend::Grip(bool close) {
   for (size_t i = 0; i < bundle_.parts.size(); ++i) {
     const Part& p = bundle_.parts[i];
     if (p.fixed || static_cast<int>(i) == held_) continue;
-    if (std::find(steadied_.begin(), steadied_.end(), static_cast<int>(i)) != steadied_.end()) continue;
+    if (std::find(steadied_.begin(), steadied_.end(), static_cast<int>(i)) != steadied_.end())
+      continue;
     auto g = p.features.find("grasp");
     Vec3 point = part_pose_[i].Apply(g != p.features.end() ? g->second.position : Vec3::Zero());
     double d = (point - s_.tcp.position).norm();
@@ -210,11 +218,20 @@ double SimBackend::Gaussian() {
 
 void SimBackend::Inject(FaultKind kind) {
   switch (kind) {
-    case FaultKind::kCollision: phantom_until_ = s_.time + k_.spike_time; break;
-    case FaultKind::kForceSpike: spike_until_ = s_.time + k_.spike_time; break;
-    case FaultKind::kSensorDropout: dropout_ = true; break;
-    case FaultKind::kGripperFail: gripper_fail_ = true; break;
-    default: break;
+    case FaultKind::kCollision:
+      phantom_until_ = s_.time + k_.spike_time;
+      break;
+    case FaultKind::kForceSpike:
+      spike_until_ = s_.time + k_.spike_time;
+      break;
+    case FaultKind::kSensorDropout:
+      dropout_ = true;
+      break;
+    case FaultKind::kGripperFail:
+      gripper_fail_ = true;
+      break;
+    default:
+      break;
   }
 }
 
@@ -233,14 +250,16 @@ SimStats GetSimStats(const Backend& backend) {
   return {};
 }
 
-std::optional<WorldFile> ReadWorld(const model::Node& root, const Bundle& bundle, DiagnosticEngine& diags) {
+std::optional<WorldFile> ReadWorld(const model::Node& root, const Bundle& bundle,
+                                   DiagnosticEngine& diags) {
   size_t before = diags.error_count();
   Reader r(diags, kInputStyle);
   WorldFile w;
   ObjReader o(r, root, {"parts"});
   const Node* parts = o.Required("parts");
   if (parts && !parts->is_mapping()) {
-    r.Report(DiagCode::kRunnerInputInvalid, *parts, "expected a mapping of part names, not " + WithArticle(parts->KindName()));
+    r.Report(DiagCode::kRunnerInputInvalid, *parts,
+             "expected a mapping of part names, not " + WithArticle(parts->KindName()));
   } else if (parts) {
     std::vector<std::string> names;
     for (const Part& p : bundle.parts) names.push_back(p.name);
@@ -249,7 +268,8 @@ std::optional<WorldFile> ReadWorld(const model::Node& root, const Bundle& bundle
       if (!bundle.FindPart(name)) {
         std::string guess = ClosestMatch(name, names);
         r.Report(DiagCode::kRunnerInputInvalid, parts->keys[i],
-                 "the bundle has no part " + Quote(name) + (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+                 "the bundle has no part " + Quote(name) +
+                     (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
         continue;
       }
       ObjReader p(r, parts->items[i], {"pose", "missing"});

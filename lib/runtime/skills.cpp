@@ -24,7 +24,8 @@ std::vector<SkillInfo> MakeSkills() {
        "straight-line Cartesian motion with velocity and acceleration limits",
        {{"goal", pose, true, "the TCP goal in the cell frame"},
         {"speed", Scalar(dim::kVelocity), false, "m/s (default: the robot's max_speed)"},
-        {"acceleration", Scalar(dim::kAcceleration), false, "m/s^2 (default: the robot's max_acceleration)"},
+        {"acceleration", Scalar(dim::kAcceleration), false,
+         "m/s^2 (default: the robot's max_acceleration)"},
         {"tolerance", Scalar(dim::kLength), false, "m, for `reached` (default 0.0001)"},
         {"timeout", Scalar(dim::kTime), false, "s, for the `timeout` monitor the compiler writes"}},
        {"reached", "force_exceeded"},
@@ -34,7 +35,8 @@ std::vector<SkillInfo> MakeSkills() {
        {{"goal", pose, true, "the TCP goal in the cell frame"},
         {"speed", Scalar(dim::kVelocity), false, "m/s (default 0.01)"},
         {"acceleration", Scalar(dim::kAcceleration), false, "m/s^2"},
-        {"force_threshold", Scalar(dim::kForce), true, "N: contact when the force along `axis` reaches it"},
+        {"force_threshold", Scalar(dim::kForce), true,
+         "N: contact when the force along `axis` reaches it"},
         {"axis", direction, false, "in the task frame (default [0, 0, 1])"},
         {"task_frame", pose, false, "the frame `axis` is given in (default: the cell frame)"},
         {"timeout", Scalar(dim::kTime), false, "s, for the `timeout` monitor the compiler writes"}},
@@ -43,13 +45,15 @@ std::vector<SkillInfo> MakeSkills() {
       {"cylinder_insert",
        "damping force control along the task frame's z with dither torques about x and y",
        {{"task_frame", pose, true, "the insertion frame (z along the cylinder axis)"},
-        {"insertion_force", Scalar(dim::kForce), true, "N along the task frame's z (negative pushes along -z)"},
+        {"insertion_force", Scalar(dim::kForce), true,
+         "N along the task frame's z (negative pushes along -z)"},
         {"insertion_length", Scalar(dim::kLength), true, "m travelled for `inserted`"},
         {"dither_amplitude", Scalar(dim::kTorque), false, "N*m (default 0)"},
         {"dither_frequency", Scalar(dim::kFrequency), false, "Hz (default 2)"},
         {"damping", Scalar(kDamping), false, "(m/s)/N (default 0.002)"},
         {"timeout", Scalar(dim::kTime), false, "s for `timeout` (jammed)"},
-        {"max_force", Scalar(dim::kForce), false, "N for `force_exceeded` (default: the robot's max_force)"}},
+        {"max_force", Scalar(dim::kForce), false,
+         "N for `force_exceeded` (default: the robot's max_force)"}},
        {"inserted", "timeout", "force_exceeded"},
        true},
       {"screw_in",
@@ -64,7 +68,8 @@ std::vector<SkillInfo> MakeSkills() {
       {"press",
        "force control along the task frame's z up to a force",
        {{"task_frame", pose, true, "the press frame"},
-        {"force", Scalar(dim::kForce), true, "N pressed against z (a magnitude: the tool pushes along -z)"},
+        {"force", Scalar(dim::kForce), true,
+         "N pressed against z (a magnitude: the tool pushes along -z)"},
         {"timeout", Scalar(dim::kTime), false, "s for `timeout`"},
         {"damping", Scalar(kDamping), false, "(m/s)/N (default 0.002)"}},
        {"pressed", "timeout", "force_exceeded"},
@@ -94,7 +99,8 @@ std::vector<SkillInfo> MakeSkills() {
        {"found", "not_found"},
        false},
   };
-  std::sort(s.begin(), s.end(), [](const SkillInfo& a, const SkillInfo& b) { return a.name < b.name; });
+  std::sort(s.begin(), s.end(),
+            [](const SkillInfo& a, const SkillInfo& b) { return a.name < b.name; });
   return s;
 }
 

@@ -2,8 +2,9 @@
 
 #include <map>
 
-#include "json_text.h"
 #include "tcc/support/strings.h"
+
+#include "json_text.h"
 
 namespace tcc::runtime {
 
@@ -21,21 +22,26 @@ std::string YamlValue(const model::Value& v, const std::string& unit_hint) {
   std::string unit = unit_hint.empty() ? model::SiUnitSymbol(v.type.dim) : unit_hint;
   if (v.type.dim.dimensionless()) unit.clear();
   switch (v.type.kind) {
-    case ValueKind::kBool: return v.b ? "true" : "false";
-    case ValueKind::kInt: return std::to_string(v.i);
-    case ValueKind::kScalar: return WithUnit(v.s, unit);
+    case ValueKind::kBool:
+      return v.b ? "true" : "false";
+    case ValueKind::kInt:
+      return std::to_string(v.i);
+    case ValueKind::kScalar:
+      return WithUnit(v.s, unit);
     case ValueKind::kVec3:
-      return "[" + WithUnit(v.v.x(), unit) + ", " + WithUnit(v.v.y(), unit) + ", " + WithUnit(v.v.z(), unit) + "]";
+      return "[" + WithUnit(v.v.x(), unit) + ", " + WithUnit(v.v.y(), unit) + ", " +
+             WithUnit(v.v.z(), unit) + "]";
     case ValueKind::kRotation: {
       Eigen::Quaterniond q(v.r);
-      return "{quaternion: [" + FormatDouble(q.x()) + ", " + FormatDouble(q.y()) + ", " + FormatDouble(q.z()) + ", " +
-             FormatDouble(q.w()) + "]}";
+      return "{quaternion: [" + FormatDouble(q.x()) + ", " + FormatDouble(q.y()) + ", " +
+             FormatDouble(q.z()) + ", " + FormatDouble(q.w()) + "]}";
     }
     case ValueKind::kPose: {
       const model::Pose& p = v.pose;
-      return "{position: [" + WithUnit(p.position.x(), "m") + ", " + WithUnit(p.position.y(), "m") + ", " +
-             WithUnit(p.position.z(), "m") + "], quaternion: [" + FormatDouble(p.rotation.x()) + ", " +
-             FormatDouble(p.rotation.y()) + ", " + FormatDouble(p.rotation.z()) + ", " + FormatDouble(p.rotation.w()) + "]}";
+      return "{position: [" + WithUnit(p.position.x(), "m") + ", " + WithUnit(p.position.y(), "m") +
+             ", " + WithUnit(p.position.z(), "m") + "], quaternion: [" +
+             FormatDouble(p.rotation.x()) + ", " + FormatDouble(p.rotation.y()) + ", " +
+             FormatDouble(p.rotation.z()) + ", " + FormatDouble(p.rotation.w()) + "]}";
     }
     case ValueKind::kString:
       return JsonQuote(v.str);

@@ -4,8 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "json_text.h"
 #include "tcc/support/strings.h"
+
+#include "json_text.h"
 
 namespace tcc::runtime {
 
@@ -44,7 +45,8 @@ TraceReadResult ReadTrace(std::string_view text) {
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("ev") || !j["ev"].is_string() ||
         !j.contains("t") || !j["t"].is_number()) {
-      out.bad_lines.emplace_back(line_no, j.is_discarded() ? "not JSON (truncated?)" : "not a trace event");
+      out.bad_lines.emplace_back(line_no,
+                                 j.is_discarded() ? "not JSON (truncated?)" : "not a trace event");
       continue;
     }
     Event e(j["t"].get<double>(), j["ev"].get<std::string>());
@@ -60,7 +62,9 @@ TraceReadResult ReadTrace(std::string_view text) {
         e.number[k] = v.get<double>();
       } else if (v.is_null()) {
         e.vector[k] = {};
-      } else if (v.is_array() && std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); })) {
+      } else if (v.is_array() && std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) {
+                   return x.is_number();
+                 })) {
         std::vector<double> xs;
         for (const auto& x : v) xs.push_back(x.get<double>());
         e.vector[k] = xs;
@@ -95,50 +99,63 @@ std::string FormatEvent(const Event& e, bool samples) {
   } else if (k == "task") {
     body = "task " + e.Get("task") + (e.Get("skill").empty() ? "" : " (" + e.Get("skill") + ")");
   } else if (k == "task_end") {
-    body = "task " + e.Get("task") + " ended: " + e.Get("outcome") + (e.Get("reason").empty() ? "" : " (" + e.Get("reason") + ")");
+    body = "task " + e.Get("task") + " ended: " + e.Get("outcome") +
+           (e.Get("reason").empty() ? "" : " (" + e.Get("reason") + ")");
   } else if (k == "enter") {
     body = Indent(path) + "> " + path + (e.Get("skill").empty() ? "" : " (" + e.Get("skill") + ")");
   } else if (k == "exit") {
-    body = Indent(path) + "< " + path + ": " + e.Get("outcome") + (e.Get("reason").empty() ? "" : " (" + e.Get("reason") + ")");
+    body = Indent(path) + "< " + path + ": " + e.Get("outcome") +
+           (e.Get("reason").empty() ? "" : " (" + e.Get("reason") + ")");
   } else if (k == "observer") {
     if (e.Get("kind") == "activity") return "";  // the exit line says it
     body = Indent(path) + "  observer " + e.Get("kind") + " fired: " + e.Get("event") +
-           (e.flag.count("injected") ? " (injected)" : "") + (e.Get("reason").empty() ? "" : " - " + e.Get("reason"));
+           (e.flag.count("injected") ? " (injected)" : "") +
+           (e.Get("reason").empty() ? "" : " - " + e.Get("reason"));
   } else if (k == "preempt") {
     body = Indent(path) + "  preempt " + path + " (observer of " + e.Get("by") + ")";
   } else if (k == "exit_handler") {
     return "";
   } else if (k == "transition") {
-    body = Indent(e.Get("from")) + "  " + e.Get("from") + " --" + e.Get("on") + "--> " + e.Get("to");
+    body =
+        Indent(e.Get("from")) + "  " + e.Get("from") + " --" + e.Get("on") + "--> " + e.Get("to");
   } else if (k == "call") {
-    body = Indent(path) + "  call " + e.Get("call") + " " + (e.json.count("args") ? e.json.at("args") : "") + ": " + e.Get("result");
+    body = Indent(path) + "  call " + e.Get("call") + " " +
+           (e.json.count("args") ? e.json.at("args") : "") + ": " + e.Get("result");
   } else if (k == "dialog") {
-    body = Indent(path) + "  dialog \"" + e.Get("question") + "\": " + e.Get("answer") + " (" + e.Get("by") + ")";
+    body = Indent(path) + "  dialog \"" + e.Get("question") + "\": " + e.Get("answer") + " (" +
+           e.Get("by") + ")";
   } else if (k == "teach") {
-    body = Indent(path) + "  taught " + e.Get("param") + " = " + (e.json.count("value") ? e.json.at("value") : "?") + " (" + e.Get("by") + ")";
+    body = Indent(path) + "  taught " + e.Get("param") + " = " +
+           (e.json.count("value") ? e.json.at("value") : "?") + " (" + e.Get("by") + ")";
   } else if (k == "trial") {
     body = Indent(path) + "  trial worked? " + e.Get("answer") + " (" + e.Get("by") + ")";
   } else if (k == "result") {
-    body = Indent(path) + "  " + e.Get("param") + " = " + (e.json.count("value") ? e.json.at("value") : "?") +
+    body = Indent(path) + "  " + e.Get("param") + " = " +
+           (e.json.count("value") ? e.json.at("value") : "?") +
            (e.Get("flow").empty() ? "" : " (flow " + e.Get("flow") + ")");
   } else if (k == "inject") {
-    body = "inject " + e.Get("kind") + " at " + path + (e.flag.count("expired") ? " (expired: the state ended first)" : "");
+    body = "inject " + e.Get("kind") + " at " + path +
+           (e.flag.count("expired") ? " (expired: the state ended first)" : "");
   } else if (k == "pause" || k == "resume" || k == "step") {
-    body = k + " " + path + (e.Get("answer").empty() ? "" : ": " + e.Get("answer") + " (" + e.Get("by") + ")");
+    body = k + " " + path +
+           (e.Get("answer").empty() ? "" : ": " + e.Get("answer") + " (" + e.Get("by") + ")");
   } else if (k == "condition") {
     body = Indent(path) + "  " + e.Get("reason") + ": " + e.Get("outcome");
   } else if (k == "decision") {
-    body = "decision " + e.Get("node") + ": " + (e.flag.count("value") && e.flag.at("value") ? "then" : "else");
+    body = "decision " + e.Get("node") + ": " +
+           (e.flag.count("value") && e.flag.at("value") ? "then" : "else");
   } else if (k == "error") {
     body = "error: " + (path.empty() ? e.Get("node") : path) + ": " + e.Get("message");
   } else if (k == "program") {
     body = e.Get("message");
   } else if (k == "end") {
-    body = "end: " + e.Get("outcome") + (e.Get("path").empty() ? "" : " (last state " + e.Get("path") + ")") +
+    body = "end: " + e.Get("outcome") +
+           (e.Get("path").empty() ? "" : " (last state " + e.Get("path") + ")") +
            (e.Get("reason").empty() ? "" : ": " + e.Get("reason"));
   } else if (k == "sample" && samples) {
     auto w = e.vector.find("wrench");
-    body = "sample wrench " + (w == e.vector.end() || w->second.empty() ? std::string("none") : JsonNumbers(w->second));
+    body = "sample wrench " + (w == e.vector.end() || w->second.empty() ? std::string("none")
+                                                                        : JsonNumbers(w->second));
   } else {
     return "";
   }

@@ -46,7 +46,10 @@ bool Wait(int fd, short events, double seconds, std::string* error) {
 class UrBackend : public Backend {
  public:
   UrBackend(UrTarget target, std::string program, std::string name, UrOptions options)
-      : target_(std::move(target)), program_(std::move(program)), name_(std::move(name)), options_(options) {}
+      : target_(std::move(target)),
+        program_(std::move(program)),
+        name_(std::move(name)),
+        options_(options) {}
 
   std::string name() const override { return "ur"; }
   bool runs_programs() const override { return true; }
@@ -88,7 +91,8 @@ bool UrBackend::Connect(Socket* s, std::string* error) {
   std::string last = "no address";
   for (addrinfo* a = found; a; a = a->ai_next) {
     Socket candidate;
-    candidate.fd_ = socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
+    candidate.fd_ =
+        socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
     if (candidate.fd_ < 0) {
       last = std::strerror(errno);
       continue;
@@ -100,7 +104,9 @@ bool UrBackend::Connect(Socket* s, std::string* error) {
       }
       std::string why;
       if (!Wait(candidate.fd_, POLLOUT, options_.connect_timeout, &why)) {
-        last = why == "timed out" ? "timed out after " + FormatDouble(options_.connect_timeout) + " s (--connect-timeout)" : why;
+        last = why == "timed out" ? "timed out after " + FormatDouble(options_.connect_timeout) +
+                                        " s (--connect-timeout)"
+                                  : why;
         continue;
       }
       int so_error = 0;
@@ -129,7 +135,8 @@ bool UrBackend::AwaitState(const Socket& s, std::string* error) {
   while (have < sizeof header) {
     std::string why;
     if (!Wait(s.fd_, POLLIN, options_.io_timeout, &why)) {
-      *error = why == "timed out" ? "no robot state from " + Where() + " within " + FormatDouble(options_.io_timeout) +
+      *error = why == "timed out" ? "no robot state from " + Where() + " within " +
+                                        FormatDouble(options_.io_timeout) +
                                         " s (--io-timeout); is it a UR secondary interface?"
                                   : "reading from " + Where() + ": " + why;
       return false;
@@ -146,9 +153,11 @@ bool UrBackend::AwaitState(const Socket& s, std::string* error) {
     }
     have += static_cast<size_t>(n);
   }
-  uint32_t length = (uint32_t{header[0]} << 24) | (uint32_t{header[1]} << 16) | (uint32_t{header[2]} << 8) | header[3];
+  uint32_t length = (uint32_t{header[0]} << 24) | (uint32_t{header[1]} << 16) |
+                    (uint32_t{header[2]} << 8) | header[3];
   if (length < 5 || length > (1u << 20)) {
-    *error = Where() + " does not speak the UR secondary protocol (a packet of " + std::to_string(length) + " bytes)";
+    *error = Where() + " does not speak the UR secondary protocol (a packet of " +
+             std::to_string(length) + " bytes)";
     return false;
   }
   return true;
@@ -159,7 +168,10 @@ bool UrBackend::Send(const Socket& s, std::string* error) {
   while (sent < program_.size()) {
     std::string why;
     if (!Wait(s.fd_, POLLOUT, options_.io_timeout, &why)) {
-      *error = "sending to " + Where() + ": " + (why == "timed out" ? "timed out after " + FormatDouble(options_.io_timeout) + " s (--io-timeout)" : why);
+      *error = "sending to " + Where() + ": " +
+               (why == "timed out"
+                    ? "timed out after " + FormatDouble(options_.io_timeout) + " s (--io-timeout)"
+                    : why);
       return false;
     }
     ssize_t n = send(s.fd_, program_.data() + sent, program_.size() - sent, MSG_NOSIGNAL);
@@ -185,8 +197,8 @@ ProgramResult UrBackend::RunProgram() {
   }
   r.ok = true;
   r.bytes_sent = program_.size();
-  r.message = "sent " + std::to_string(program_.size()) + " bytes of " + name_ + " to ur://" + Where() +
-              "; the controller runs it (tcc-run does not monitor a robot run)";
+  r.message = "sent " + std::to_string(program_.size()) + " bytes of " + name_ + " to ur://" +
+              Where() + "; the controller runs it (tcc-run does not monitor a robot run)";
   return r;
 }
 
@@ -194,7 +206,8 @@ ProgramResult UrBackend::RunProgram() {
 
 std::string ParseUrUrl(std::string_view url, UrTarget* out) {
   constexpr std::string_view kScheme = "ur://";
-  if (url.substr(0, kScheme.size()) != kScheme) return "expected ur://HOST[:PORT], not " + Quote(url);
+  if (url.substr(0, kScheme.size()) != kScheme)
+    return "expected ur://HOST[:PORT], not " + Quote(url);
   std::string_view rest = url.substr(kScheme.size());
   if (!rest.empty() && rest.back() == '/') rest.remove_suffix(1);
   std::string_view host = rest, port;
@@ -225,8 +238,8 @@ std::string ParseUrUrl(std::string_view url, UrTarget* out) {
   return "";
 }
 
-std::unique_ptr<Backend> MakeUrBackend(const UrTarget& target, std::string program, std::string program_name,
-                                       const UrOptions& options) {
+std::unique_ptr<Backend> MakeUrBackend(const UrTarget& target, std::string program,
+                                       std::string program_name, const UrOptions& options) {
   return std::make_unique<UrBackend>(target, std::move(program), std::move(program_name), options);
 }
 

@@ -19,17 +19,20 @@ constexpr const char* kDescription =
 constexpr const char* kFooter =
     "\nBackends:\n"
     "  --sim          the contact simulation at 1 kHz: rigid parts from the bundle's meshes, a\n"
-    "                 Cartesian tool with velocity and acceleration limits, grasping by attachment,\n"
+    "                 Cartesian tool with velocity and acceleration limits, grasping by "
+    "attachment,\n"
     "                 spring-damper contact from mesh penetration (FCL) and an analytic peg/hole\n"
     "                 model, seed 001's damping force controller with dither, screwing.\n"
     "  --robot URL    send the bundle's URScript (<name>.script next to bundle.json) to a UR\n"
     "                 controller's secondary interface: ur://HOST[:PORT], port 30002 by default.\n"
-    "                 The controller runs it; tcc-run does not monitor a robot run. No robot can be\n"
+    "                 The controller runs it; tcc-run does not monitor a robot run. No robot can "
+    "be\n"
     "                 reached from the development machines; the tests use a loopback endpoint.\n"
     "  --check        only validate the bundle.\n"
     "\nQuestions (user dialogs continue/repeat/abort, teach-in values, 'did the trial work?',\n"
     "pause and single-step prompts) are answered on the terminal, from --answers FILE, or by\n"
-    "--auto (continue, yes, resume, step; a teach question keeps the current value). On a terminal,\n"
+    "--auto (continue, yes, resume, step; a teach question keeps the current value). On a "
+    "terminal,\n"
     "press Enter while the run goes on to pause it (then resume, step or abort).\n"
     "\nFaults (--inject KIND@STATE[+SECONDS], repeatable; STATE is a state name or a path suffix\n"
     "such as insert_bigrotor/insert; the fault happens SECONDS, default 0.01, after the state's\n"
@@ -42,7 +45,8 @@ constexpr const char* kFooter =
     "  gripper_fail    the next gripper action fails (a gripper state ends on failed; a gripper\n"
     "                  call in a transition ends the state on aborted)\n"
     "  user_abort      the user aborts the run: every level ends on aborted, inside-out\n"
-    "\nFiles: --answers and --world are YAML (spec/runtime.md); --trace writes JSON lines, one event\n"
+    "\nFiles: --answers and --world are YAML (spec/runtime.md); --trace writes JSON lines, one "
+    "event\n"
     "per line, flushed per line; --taught writes the taught values as YAML to merge into the\n"
     "workflow's tasks.<task>.params; --plot writes a force/time SVG like seed 001 Fig. 7.\n"
     "\nExit codes: 0 the workflow succeeded, 1 a task failed or the run was aborted (or the robot\n"
@@ -67,19 +71,24 @@ int main(int argc, char** argv) {
   app.add_flag("--auto", o.auto_answer, "answer every question automatically");
   app.add_option("--answers", o.answers, "answers to questions and pause requests (YAML)");
   app.add_flag("--step", o.step, "single-step: pause before every state");
-  app.add_flag("--teach", o.teach, "teach-in: ask for parameters marked teach where they are needed");
-  app.add_option("--taught", o.taught, "write the taught values to FILE (YAML, merges into the workflow)");
+  app.add_flag("--teach", o.teach,
+               "teach-in: ask for parameters marked teach where they are needed");
+  app.add_option("--taught", o.taught,
+                 "write the taught values to FILE (YAML, merges into the workflow)");
   app.add_option("--world", o.world, "where the parts really are (YAML: parts: {<name>: {pose}})");
   app.add_option("--seed", o.seed, "seed of the simulation's noise (default 1)");
   app.add_option("--inject", o.inject, "inject a fault: KIND@STATE[+SECONDS] (repeatable)");
   app.add_option("--trace", o.trace, "write every event as JSON lines to FILE");
   app.add_option("--plot", o.plot, "write a force/time SVG plot to FILE");
   app.add_option("--plot-task", o.plot_task, "plot only this task's time span");
-  app.add_option("--max-time", o.max_time, "abort the run beyond this run time in s (default 3600)");
-  app.add_option("--connect-timeout", o.connect_timeout, "--robot: connect timeout in s (default 5)");
+  app.add_option("--max-time", o.max_time,
+                 "abort the run beyond this run time in s (default 3600)");
+  app.add_option("--connect-timeout", o.connect_timeout,
+                 "--robot: connect timeout in s (default 5)");
   app.add_option("--io-timeout", o.io_timeout, "--robot: read and write timeout in s (default 10)");
   app.add_flag("-q,--quiet", o.quiet, "print only the final line");
-  app.add_flag("-v,--verbose", o.verbose, "also print the pose/wrench samples and simulator statistics");
+  app.add_flag("-v,--verbose", o.verbose,
+               "also print the pose/wrench samples and simulator statistics");
   app.add_option("--color", o.color, "colour diagnostics: auto, always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_flag("--no-caret", o.no_caret, "do not quote source lines under diagnostics");

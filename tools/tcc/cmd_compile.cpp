@@ -3,8 +3,9 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.h"
 #include "tcc/pipeline/compile.h"
+
+#include "commands.h"
 
 namespace tcc::tool {
 
@@ -32,8 +33,10 @@ int RunCompileCommand(const CompileCommandOptions& o) {
   std::stringstream list(o.emit);
   for (std::string item; std::getline(list, item, ',');) {
     if (item.empty()) continue;
-    if (item != "bundle" && item != "urscript" && item != "dot" && item != "gltf" && item != "report") {
-      std::cerr << "tcc: error: --emit: unknown output '" << item << "' (bundle, urscript, dot, gltf, report)\n";
+    if (item != "bundle" && item != "urscript" && item != "dot" && item != "gltf" &&
+        item != "report") {
+      std::cerr << "tcc: error: --emit: unknown output '" << item
+                << "' (bundle, urscript, dot, gltf, report)\n";
       return kExitUsage;
     }
     options.emit.insert(item);
@@ -65,11 +68,15 @@ void RegisterCompile(CLI::App& app, Commands& commands) {
       "  DIR/graphs/*.dot   liaison and precedence graphs, the workflow, every composed skill\n"
       "  DIR/scene.glb      a glTF 2.0 scene of the parts, start layout and assembled\n"
       "  DIR/report.html    one self-contained report: sequence, schedule, parameters, graphs\n"
-      "Outputs are written to temporary files and renamed; nothing is written when there are errors.");
+      "Outputs are written to temporary files and renamed; nothing is written when there are "
+      "errors.");
   cmd->add_option("file", o->file, "workflow file")->required();
   cmd->add_option("-o,--output", o->output, "output folder (created if needed; default: out)");
-  cmd->add_option("--emit", o->emit, "comma-separated outputs to write: bundle,urscript,dot,gltf,report (default: all)");
-  cmd->add_option("--stop-after", o->stop_after, "stop after a stage and write nothing: load, check, resolve")
+  cmd->add_option(
+      "--emit", o->emit,
+      "comma-separated outputs to write: bundle,urscript,dot,gltf,report (default: all)");
+  cmd->add_option("--stop-after", o->stop_after,
+                  "stop after a stage and write nothing: load, check, resolve")
       ->check(CLI::IsMember({"load", "check", "resolve"}));
   cmd->add_option("--profile", o->profile, "controller profile (default: the cell's)");
   cmd->add_option("--world", o->world,

@@ -11,7 +11,8 @@ namespace tcc::tool {
 void RegisterSchema(CLI::App& app, Commands& commands) {
   auto name = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("schema", "print the JSON Schema (draft-07) of a tcc format");
-  cmd->add_option("name", *name, "workflow (the tcc YAML format) or bundle (what tcc-run executes)")->required();
+  cmd->add_option("name", *name, "workflow (the tcc YAML format) or bundle (what tcc-run executes)")
+      ->required();
   cmd->callback([name, &commands] {
     const EmbeddedFile* f = FindSpecFile("schema/" + *name + ".schema.json");
     if (!f) {

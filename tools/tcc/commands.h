@@ -7,8 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "diag_output.h"
 #include "tcc/pipeline/plan.h"
+
+#include "diag_output.h"
 
 namespace tcc::tool {
 

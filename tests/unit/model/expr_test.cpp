@@ -1,6 +1,7 @@
-#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+
+#include <catch2/catch.hpp>
 
 #include "tcc/model/expr_lang.h"
 
@@ -21,7 +22,9 @@ struct Env {
     };
   }
   void Add(const std::string& name, Value v) { symbols[name] = Symbol{v.type, v, false, "test"}; }
-  void AddRuntime(const std::string& name, Type t) { symbols[name] = Symbol{t, std::nullopt, true, "test"}; }
+  void AddRuntime(const std::string& name, Type t) {
+    symbols[name] = Symbol{t, std::nullopt, true, "test"};
+  }
 
   // Parses and checks; returns the checked tree or nullptr.
   std::unique_ptr<Expr> Check(const std::string& text) {

@@ -30,7 +30,8 @@ struct Run {
   }
 };
 
-std::unique_ptr<Run> Resolve(const std::string& yaml, std::map<std::string, model::TaskContext> contexts = {}) {
+std::unique_ptr<Run> Resolve(const std::string& yaml,
+                             std::map<std::string, model::TaskContext> contexts = {}) {
   auto r = std::make_unique<Run>();
   InMemoryFileSystem fs;
   fs.Add("w.yaml", yaml);
@@ -81,7 +82,8 @@ workflow:
     end: {kind: final}
 )";
   auto r = Resolve(yaml);
-  // speed is both given and bound (to a pose!): the explicit value wins, the binding is still checked.
+  // speed is both given and bound (to a pose!): the explicit value wins, the binding is still
+  // checked.
   CHECK(r->Has(DiagCode::kBindingTypeMismatch));
   CHECK(r->Param("n", "speed")->source == "explicit");
   CHECK(r->Param("n", "speed")->value->s == Approx(0.2));
@@ -100,8 +102,10 @@ tasks:
 )";
   model::TaskContext ctx;
   ctx.skill = "s";
-  ctx.symbols["target"] = model::ContextValue{model::Value::MakePose(model::Pose{}), "cad:a.json#features/top"};
-  ctx.skill_params.push_back(model::Argument{"goal", model::ExprText{"target", {}, std::nullopt, false}, {}});
+  ctx.symbols["target"] =
+      model::ContextValue{model::Value::MakePose(model::Pose{}), "cad:a.json#features/top"};
+  ctx.skill_params.push_back(
+      model::Argument{"goal", model::ExprText{"target", {}, std::nullopt, false}, {}});
   auto r = Resolve(yaml, {{"t1", ctx}});
   CHECK_FALSE(r->diags.has_errors());
   CHECK(r->Param("t1", "torque")->source == "table:iso_metric_screws M6");
@@ -110,11 +114,14 @@ tasks:
 }
 
 TEST_CASE("resolution: a missing primary parameter is an error unless it is taught", "[resolve]") {
-  std::string yaml = std::string(kSkill) + "\nparts: {a: {}}\ntasks:\n  t1: {type: hold, part: a, skill: s, params: {size: M4}}\n";
+  std::string yaml =
+      std::string(kSkill) +
+      "\nparts: {a: {}}\ntasks:\n  t1: {type: hold, part: a, skill: s, params: {size: M4}}\n";
   auto r = Resolve(yaml);
   CHECK(r->Has(DiagCode::kMissingPrimaryParam));
   std::string taught = yaml;
-  taught.replace(taught.find("goal: {type: pose, set: primary}"), 32, "goal: {type: pose, set: primary, teach: true}");
+  taught.replace(taught.find("goal: {type: pose, set: primary}"), 32,
+                 "goal: {type: pose, set: primary, teach: true}");
   auto r2 = Resolve(taught);
   CHECK_FALSE(r2->Has(DiagCode::kMissingPrimaryParam));
   CHECK(r2->Param("t1", "goal")->state == model::ResolvedParam::State::kTaught);

@@ -10,16 +10,19 @@ using namespace tcc::runtime;  // NOLINT(google-build-using-namespace): test fil
 namespace {
 
 // A valid one-task bundle; tests replace pieces of it.
-std::string Base(const std::string& states, const std::string& transitions, const std::string& params = "[]") {
+std::string Base(const std::string& states, const std::string& transitions,
+                 const std::string& params = "[]") {
   return R"({"bundle": 1, "name": "t", "parts": [{"name": "peg", "start": {"position": [0, 0, 0], "quaternion": [0, 0, 0, 1]}}],
   "workflow": {"initial": "s", "nodes": [{"name": "s", "kind": "initial", "next": "n"},
                                          {"name": "n", "kind": "task", "task": "t", "next": "e"},
                                          {"name": "e", "kind": "final"}]},
   "tasks": [{"name": "t", "part": "peg", "parameters": )" +
-         params + R"(, "fsm": {"initial": "a", "states": )" + states + R"(, "transitions": )" + transitions + "}}]}";
+         params + R"(, "fsm": {"initial": "a", "states": )" + states + R"(, "transitions": )" +
+         transitions + "}}]}";
 }
 
-const char* kMove = R"({"name": "a", "skill": "move_cartesian", "config": {"goal": {"position": [0, 0, 0.3], "quaternion": [1, 0, 0, 0]}}})";
+const char* kMove =
+    R"({"name": "a", "skill": "move_cartesian", "config": {"goal": {"position": [0, 0, 0.3], "quaternion": [1, 0, 0, 0]}}})";
 const char* kFinal = R"({"name": "done", "kind": "final"})";
 
 struct Checked {
@@ -52,7 +55,8 @@ bool Has(const Checked& c, DiagCode code, const std::string& text) {
 }  // namespace
 
 TEST_CASE("bundle: a valid bundle reads without diagnostics", "[runtime][bundle]") {
-  Checked c = Check(Base(std::string("[") + kMove + "," + kFinal + "]", R"([{"from": "a", "on": "reached", "to": "done"}])"));
+  Checked c = Check(Base(std::string("[") + kMove + "," + kFinal + "]",
+                         R"([{"from": "a", "on": "reached", "to": "done"}])"));
   CHECK(c.diags.empty());
   REQUIRE(c.bundle);
   CHECK(c.bundle->tasks.at(0).fsm.states.size() == 2);
@@ -75,37 +79,51 @@ TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
   std::string states = std::string("[") + kMove + "," + kFinal + "]";
   SECTION("unknown state in a transition, with a suggestion") {
     Checked c = Check(Base(states, R"([{"from": "a", "on": "reached", "to": "dnoe"}])"));
-    CHECK(Has(c, DiagCode::kBundleUnknownState, "unknown state 'dnoe' in 'to'; did you mean 'done'?"));
+    CHECK(Has(c, DiagCode::kBundleUnknownState,
+              "unknown state 'dnoe' in 'to'; did you mean 'done'?"));
     CHECK_FALSE(c.bundle);
   }
   SECTION("unknown atomic skill") {
     Checked c = Check(Base(R"([{"name": "a", "skill": "move_cartesain"}])", "[]"));
-    CHECK(Has(c, DiagCode::kBundleUnknownSkill, "/tasks/0/fsm/states/0: unknown atomic skill 'move_cartesain'; did you mean 'move_cartesian'?"));
+    CHECK(Has(c, DiagCode::kBundleUnknownSkill,
+              "/tasks/0/fsm/states/0: unknown atomic skill 'move_cartesain'; did you mean "
+              "'move_cartesian'?"));
   }
   SECTION("missing configuration value") {
     Checked c = Check(Base(R"([{"name": "a", "skill": "move_cartesian"}])", "[]"));
     CHECK(Has(c, DiagCode::kBundleMissingConfig, "has no configuration value 'goal'"));
   }
   SECTION("a configuration value given by every incoming transition is not missing") {
-    Checked c = Check(Base(std::string("[") + kMove + R"(, {"name": "b", "skill": "move_cartesian"}])",
-                           R"([{"from": "a", "on": "reached", "to": "b", "configure": {"goal": {"position": [0, 0, 0.2], "quaternion": [1, 0, 0, 0]}}}])"));
+    Checked c = Check(Base(
+        std::string("[") + kMove + R"(, {"name": "b", "skill": "move_cartesian"}])",
+        R"([{"from": "a", "on": "reached", "to": "b", "configure": {"goal": {"position": [0, 0, 0.2], "quaternion": [1, 0, 0, 0]}}}])"));
     CHECK_FALSE(Has(c, DiagCode::kBundleMissingConfig, ""));
   }
   SECTION("bad expressions: syntax, unknown names, types") {
-    Checked c = Check(Base(R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "along_z(peg.graps, 1 cm"}}}])", "[]"));
+    Checked c = Check(Base(
+        R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "along_z(peg.graps, 1 cm"}}}])",
+        "[]"));
     CHECK(Has(c, DiagCode::kBundleBadExpression, "bad expression"));
-    Checked u = Check(Base(R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "peg.psoe"}}}])", "[]"));
+    Checked u = Check(Base(
+        R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "peg.psoe"}}}])",
+        "[]"));
     CHECK(Has(u, DiagCode::kBundleBadExpression, "peg.pose"));
-    Checked t = Check(Base(R"j([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "xyz(peg.pose)"}}}])j", "[]"));
+    Checked t = Check(Base(
+        R"j([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"type": "pose", "expr": "xyz(peg.pose)"}}}])j",
+        "[]"));
     CHECK(Has(t, DiagCode::kBundleBadExpression, "expected a pose"));
   }
   SECTION("reserved outcomes cannot be monitor events") {
-    Checked c = Check(Base(R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"position": [0, 0, 0.3], "quaternion": [1, 0, 0, 0]}},
-                               "monitors": [{"event": "preempted", "kind": "timeout", "seconds": 1}]}])", "[]"));
+    Checked c = Check(Base(
+        R"([{"name": "a", "skill": "move_cartesian", "config": {"goal": {"position": [0, 0, 0.3], "quaternion": [1, 0, 0, 0]}},
+                               "monitors": [{"event": "preempted", "kind": "timeout", "seconds": 1}]}])",
+        "[]"));
     CHECK(Has(c, DiagCode::kBundleReservedOutcome, "reserved outcome"));
   }
   SECTION("two transitions on the same outcome") {
-    Checked c = Check(Base(states, R"([{"from": "a", "on": "reached", "to": "done"}, {"from": "a", "on": "reached", "to": "a"}])"));
+    Checked c = Check(Base(
+        states,
+        R"([{"from": "a", "on": "reached", "to": "done"}, {"from": "a", "on": "reached", "to": "a"}])"));
     CHECK(Has(c, DiagCode::kBundleDuplicateTransition, "ambiguous"));
   }
   SECTION("a parameter taught at run time needs --teach") {
@@ -114,14 +132,17 @@ TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
     CHECK_FALSE(Has(Check(Base(states, "[]", params), true), DiagCode::kTeachRequired, ""));
   }
   SECTION("unknown references and duplicate names") {
-    Checked c = Check(Base(R"([{"name": "a", "skill": "recognize", "config": {"part": "pge"}}, {"name": "a", "kind": "final"}])", "[]"));
+    Checked c = Check(Base(
+        R"([{"name": "a", "skill": "recognize", "config": {"part": "pge"}}, {"name": "a", "kind": "final"}])",
+        "[]"));
     CHECK(Has(c, DiagCode::kBundleUnknownReference, "unknown part 'pge'; did you mean 'peg'?"));
     CHECK(Has(c, DiagCode::kBundleDuplicateName, "state 'a' is defined twice"));
   }
   SECTION("warnings: unreachable states, outcomes never produced, force states without a timeout") {
-    Checked c = Check(Base(std::string("[") + kMove + "," + kFinal + R"(, {"name": "press", "skill": "press",
+    Checked c = Check(
+        Base(std::string("[") + kMove + "," + kFinal + R"(, {"name": "press", "skill": "press",
        "config": {"task_frame": {"position": [0, 0, 0], "quaternion": [0, 0, 0, 1]}, "force": -5}}])",
-                           R"([{"from": "a", "on": "reachd", "to": "done"}])"));
+             R"([{"from": "a", "on": "reachd", "to": "done"}])"));
     CHECK(c.bundle);  // warnings only
     CHECK(Has(c, DiagCode::kBundleUnreachableState, "state 'press'"));
     CHECK(Has(c, DiagCode::kBundleUnknownOutcome, "did you mean 'reached'?"));

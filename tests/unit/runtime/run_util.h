@@ -19,7 +19,8 @@ namespace tcc::runtime::test {
 /// A file with \p text, unique per process and call (CTest runs cases in parallel).
 inline std::string TempFile(const std::string& text, const char* ext) {
   static int counter = 0;
-  std::string path = "/tmp/tcc_runtime_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ext;
+  std::string path =
+      "/tmp/tcc_runtime_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ext;
   FILE* f = std::fopen(path.c_str(), "w");
   std::fputs(text.c_str(), f);
   std::fclose(f);
@@ -85,7 +86,8 @@ inline std::unique_ptr<Run> RunBundle(const std::string& rel, RunOptions options
   for (const auto& [name, mesh] : run->loaded->meshes) so.meshes[name] = &mesh;
   if (!world_yaml.empty()) {
     std::string path = TempFile(world_yaml, ".yaml");
-    std::optional<WorldFile> w = pipeline::LoadWorld(path, run->loaded->bundle, run->sources, run->diags);
+    std::optional<WorldFile> w =
+        pipeline::LoadWorld(path, run->loaded->bundle, run->sources, run->diags);
     if (!w) return run;
     so.world = *w;
   }

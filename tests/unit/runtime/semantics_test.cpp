@@ -7,13 +7,14 @@
 using namespace tcc::runtime;        // NOLINT(google-build-using-namespace): test file
 using namespace tcc::runtime::test;  // NOLINT(google-build-using-namespace): test file
 
-TEST_CASE("semantics: the first observer to fire preempts the activity; the exit handler stops it", "[runtime][semantics]") {
+TEST_CASE("semantics: the first observer to fire preempts the activity; the exit handler stops it",
+          "[runtime][semantics]") {
   auto run = RunBundle("rules/observer_preempts.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
   CHECK(run->OutcomeOf("t/slow") == "too_slow");
-  std::vector<std::string> expected = {"enter t/slow", "observer t/slow too_slow", "exit_handler t/slow",
-                                       "exit t/slow too_slow"};
+  std::vector<std::string> expected = {"enter t/slow", "observer t/slow too_slow",
+                                       "exit_handler t/slow", "exit t/slow too_slow"};
   std::vector<std::string> lines = run->Lines({"enter", "observer", "exit_handler", "exit"});
   REQUIRE(lines.size() >= 4);
   CHECK(std::vector<std::string>(lines.begin(), lines.begin() + 4) == expected);
@@ -32,7 +33,10 @@ TEST_CASE("semantics: the first observer to fire preempts the activity; the exit
   }
 }
 
-TEST_CASE("semantics: observers run in parallel with their own outcomes; the earliest wins, ties by order", "[runtime][semantics]") {
+TEST_CASE(
+    "semantics: observers run in parallel with their own outcomes; the earliest wins, ties by "
+    "order",
+    "[runtime][semantics]") {
   auto run = RunBundle("rules/first_observer.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
@@ -41,21 +45,26 @@ TEST_CASE("semantics: observers run in parallel with their own outcomes; the ear
   CHECK(run->Of("observer", "t/slow").front()->number.at("monitor") == 1);
 }
 
-TEST_CASE("semantics: nested blocks preempt inside-out, innermost exit handler first", "[runtime][semantics]") {
+TEST_CASE("semantics: nested blocks preempt inside-out, innermost exit handler first",
+          "[runtime][semantics]") {
   auto run = RunBundle("rules/nested.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
   std::vector<std::string> lines = run->Lines({"observer", "preempt", "exit_handler", "exit"});
-  std::vector<std::string> expected = {
-      "observer t/outer outer_timeout",     "preempt t/outer/middle/slow",
-      "exit_handler t/outer/middle/slow",   "exit t/outer/middle/slow preempted",
-      "exit_handler t/outer/middle",        "exit t/outer/middle preempted",
-      "exit_handler t/outer",               "exit t/outer outer_timeout"};
+  std::vector<std::string> expected = {"observer t/outer outer_timeout",
+                                       "preempt t/outer/middle/slow",
+                                       "exit_handler t/outer/middle/slow",
+                                       "exit t/outer/middle/slow preempted",
+                                       "exit_handler t/outer/middle",
+                                       "exit t/outer/middle preempted",
+                                       "exit_handler t/outer",
+                                       "exit t/outer outer_timeout"};
   REQUIRE(lines.size() >= expected.size());
   CHECK(std::vector<std::string>(lines.begin(), lines.begin() + 8) == expected);
 }
 
-TEST_CASE("semantics: the reserved outcome preempted can be wired to a handler", "[runtime][semantics]") {
+TEST_CASE("semantics: the reserved outcome preempted can be wired to a handler",
+          "[runtime][semantics]") {
   auto run = RunBundle("rules/wired_preempted.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
@@ -66,7 +75,8 @@ TEST_CASE("semantics: the reserved outcome preempted can be wired to a handler",
   CHECK(run->Of("exit", "t/outer/retract").front()->t > 0.3 + 0.1);
 }
 
-TEST_CASE("semantics: the reserved outcome aborted (an error) can be wired to a recovery", "[runtime][semantics]") {
+TEST_CASE("semantics: the reserved outcome aborted (an error) can be wired to a recovery",
+          "[runtime][semantics]") {
   auto run = RunBundle("rules/wired_aborted.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
@@ -127,7 +137,8 @@ TEST_CASE("semantics: pause, resume and single-step", "[runtime][semantics]") {
     CHECK(run->Of("resume").front()->t == run->Of("pause").front()->t);  // paused time does not run
   }
   SECTION("pause, then single-step the rest") {
-    auto run = RunBundle("rules/sequence.json", {}, "pauses: [{state: t/b}]\nsteps: [step, step, step, continue]\n");
+    auto run = RunBundle("rules/sequence.json", {},
+                         "pauses: [{state: t/b}]\nsteps: [step, step, step, continue]\n");
     REQUIRE(run->loaded);
     CHECK(run->result.success);
     CHECK(run->Of("step").size() == 3);  // at b (the pause answered step), c and done
@@ -151,11 +162,13 @@ TEST_CASE("semantics: pause, resume and single-step", "[runtime][semantics]") {
   }
 }
 
-TEST_CASE("semantics: teach-in asks where the value is needed, tries it and repeats until it works", "[runtime][semantics][teach]") {
-  auto run = RunBundle("rules/teach.json", {},
-                       "teach: ['pose([0.2 m, 0 m, 0.4 m], [180 deg, 0 deg, 0 deg])', 'along_z(tcp, -1 cm)']\n"
-                       "trials: [no, yes]\n",
-                       true);
+TEST_CASE("semantics: teach-in asks where the value is needed, tries it and repeats until it works",
+          "[runtime][semantics][teach]") {
+  auto run = RunBundle(
+      "rules/teach.json", {},
+      "teach: ['pose([0.2 m, 0 m, 0.4 m], [180 deg, 0 deg, 0 deg])', 'along_z(tcp, -1 cm)']\n"
+      "trials: [no, yes]\n",
+      true);
   REQUIRE(run->loaded);
   CHECK(run->result.success);
   REQUIRE(run->Of("teach").size() == 2);
@@ -168,7 +181,8 @@ TEST_CASE("semantics: teach-in asks where the value is needed, tries it and repe
   CHECK(t.value.pose.position.z() == Approx(0.41));
 }
 
-TEST_CASE("semantics: a user abort leaves every level on aborted, exit handlers inside-out", "[runtime][semantics][faults]") {
+TEST_CASE("semantics: a user abort leaves every level on aborted, exit handlers inside-out",
+          "[runtime][semantics][faults]") {
   RunOptions o;
   Injection inj;
   REQUIRE(ParseInjection("user_abort@slow+0.2", &inj).empty());
@@ -178,9 +192,12 @@ TEST_CASE("semantics: a user abort leaves every level on aborted, exit handlers 
   CHECK_FALSE(run->result.success);
   CHECK(run->result.outcome == "aborted");
   std::vector<std::string> lines = run->Lines({"exit_handler", "exit"});
-  std::vector<std::string> expected = {"exit_handler t/outer/middle/slow", "exit t/outer/middle/slow aborted",
-                                       "exit_handler t/outer/middle",      "exit t/outer/middle aborted",
-                                       "exit_handler t/outer",             "exit t/outer aborted",
+  std::vector<std::string> expected = {"exit_handler t/outer/middle/slow",
+                                       "exit t/outer/middle/slow aborted",
+                                       "exit_handler t/outer/middle",
+                                       "exit t/outer/middle aborted",
+                                       "exit_handler t/outer",
+                                       "exit t/outer aborted",
                                        "exit_handler t"};
   CHECK(lines == expected);
   const Event* end = run->Of("end").front();

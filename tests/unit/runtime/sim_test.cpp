@@ -1,8 +1,8 @@
 // The simulator: motion profiles, the analytic peg/hole contact, the force-controlled
 // insertion of seed 001, jamming, screwing, collisions, recognition, determinism.
-#include <catch2/catch.hpp>
-
 #include <cmath>
+
+#include <catch2/catch.hpp>
 
 #include "../../../lib/runtime/contact.h"
 #include "../../../lib/runtime/motion.h"
@@ -72,7 +72,8 @@ TEST_CASE("motion: trapezoidal and triangular profiles respect the limits", "[ru
   CHECK(m.Velocity(m.duration() / 2).norm() == Approx(0.1));
 }
 
-TEST_CASE("contact: the analytic peg/hole model (chamfer, walls, bottom, face, jam)", "[runtime][sim][contact]") {
+TEST_CASE("contact: the analytic peg/hole model (chamfer, walls, bottom, face, jam)",
+          "[runtime][sim][contact]") {
   ContactParams params;
   const Pose housing{};
   CylinderGeom hole = Hole(0.0101, 0.05, true);
@@ -126,7 +127,10 @@ TEST_CASE("contact: the analytic peg/hole model (chamfer, walls, bottom, face, j
   }
 }
 
-TEST_CASE("sim: the compressor's guarded approach ends on its force observer and the insertion is seed 001's", "[runtime][sim][compressor]") {
+TEST_CASE(
+    "sim: the compressor's guarded approach ends on its force observer and the insertion is seed "
+    "001's",
+    "[runtime][sim][compressor]") {
   auto run = RunBundle("compressor/bundle.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
@@ -200,7 +204,8 @@ TEST_CASE("sim: screw_in ramps its torque to the threshold", "[runtime][sim]") {
   CHECK(peak <= 2.55);
 }
 
-TEST_CASE("sim: a collision with the environment stops the motion (collision outcome)", "[runtime][sim]") {
+TEST_CASE("sim: a collision with the environment stops the motion (collision outcome)",
+          "[runtime][sim]") {
   SECTION("a rotor driven into the housing's top face (analytic)") {
     auto run = RunBundle("compressor/bundle.json", {}, "", false, "", [](Bundle& b) {
       SetGoalZ(b, "insert_littlerotor", "prehole", 0.03, 0.3);
@@ -214,15 +219,15 @@ TEST_CASE("sim: a collision with the environment stops the motion (collision out
     CHECK(fired->Get("reason").find("housing") != std::string::npos);
   }
   SECTION("the lid driven into the housing (meshes through FCL)") {
-    auto run = RunBundle("compressor/bundle.json", {}, "", false, "", [](Bundle& b) {
-      SetGoalZ(b, "place_lid", "preplace", 0.0, 0.15);
-    });
+    auto run = RunBundle("compressor/bundle.json", {}, "", false, "",
+                         [](Bundle& b) { SetGoalZ(b, "place_lid", "preplace", 0.0, 0.15); });
     REQUIRE(run->loaded);
     CHECK(run->OutcomeOf("place_lid/preplace") == "collision");
   }
 }
 
-TEST_CASE("sim: recognize returns the world file's pose with seeded noise, or not_found", "[runtime][sim]") {
+TEST_CASE("sim: recognize returns the world file's pose with seeded noise, or not_found",
+          "[runtime][sim]") {
   std::string world = "parts:\n  pin: {pose: {position: [310 mm, 190 mm, 0 mm]}}\n";
   auto run = RunBundle("recognize_pick/bundle.json", {}, "", false, world);
   REQUIRE(run->loaded);
@@ -232,7 +237,8 @@ TEST_CASE("sim: recognize returns the world file's pose with seeded noise, or no
   CHECK(result->json.at("value").find("0.31") != std::string::npos);
   auto again = RunBundle("recognize_pick/bundle.json", {}, "", false, world);
   CHECK(again->Of("result").front()->json.at("value") == result->json.at("value"));  // seeded
-  auto missing = RunBundle("recognize_pick/bundle.json", {}, "", false, "parts:\n  pin: {missing: true}\n");
+  auto missing =
+      RunBundle("recognize_pick/bundle.json", {}, "", false, "parts:\n  pin: {missing: true}\n");
   CHECK(missing->OutcomeOf("find_pin/look") == "not_found");
   CHECK_FALSE(missing->result.success);
 }
@@ -248,7 +254,8 @@ TEST_CASE("sim: the same bundle gives the same run", "[runtime][sim]") {
   }
 }
 
-TEST_CASE("sim: a gripper closing on nothing closes; another hand holds a part where it is", "[runtime][sim]") {
+TEST_CASE("sim: a gripper closing on nothing closes; another hand holds a part where it is",
+          "[runtime][sim]") {
   SECTION("nothing in reach: the call is done and nothing is held") {
     auto run = RunBundle("peg_in_hole/bundle.json", {}, "", false, "", [](Bundle& b) {
       for (Part& p : b.parts) {

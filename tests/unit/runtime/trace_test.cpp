@@ -2,23 +2,29 @@
 // file, answers files, injections and robot URLs.
 #include <catch2/catch.hpp>
 
-#include "run_util.h"
 #include "tcc/runtime/plot.h"
 #include "tcc/runtime/taught.h"
 #include "tcc/runtime/ur_backend.h"
+
+#include "run_util.h"
 
 using namespace tcc::runtime;        // NOLINT(google-build-using-namespace): test file
 using namespace tcc::runtime::test;  // NOLINT(google-build-using-namespace): test file
 
 TEST_CASE("trace: events round-trip through JSON lines with sorted keys", "[runtime][trace]") {
   Event e(1.25, "exit");
-  e.Text("path", "t/insert").Text("outcome", "inserted").Number("monitor", 0).Flag("injected", true);
+  e.Text("path", "t/insert")
+      .Text("outcome", "inserted")
+      .Number("monitor", 0)
+      .Flag("injected", true);
   e.vector["wrench"] = {0, 0, -15.5, 0.1, -1, 0};
   e.vector["pose"] = {};
   e.json["config"] = "{\"a\":1}";
   std::string line = EventToJson(e);
-  CHECK(line == "{\"config\":{\"a\":1},\"ev\":\"exit\",\"injected\":true,\"monitor\":0,\"outcome\":\"inserted\","
-                "\"path\":\"t/insert\",\"pose\":null,\"t\":1.25,\"wrench\":[0,0,-15.5,0.1,-1,0]}");
+  CHECK(line ==
+        "{\"config\":{\"a\":1},\"ev\":\"exit\",\"injected\":true,\"monitor\":0,\"outcome\":"
+        "\"inserted\","
+        "\"path\":\"t/insert\",\"pose\":null,\"t\":1.25,\"wrench\":[0,0,-15.5,0.1,-1,0]}");
   TraceReadResult r = ReadTrace(line + "\n" + line.substr(0, 20));
   REQUIRE(r.events.size() == 1);
   CHECK(r.bad_lines.size() == 1);
@@ -41,7 +47,8 @@ TEST_CASE("trace: a whole run replays to the same text", "[runtime][trace]") {
   CHECK(replayed == live);
 }
 
-TEST_CASE("plot: a self-contained SVG of forces and torques with state boundaries", "[runtime][plot]") {
+TEST_CASE("plot: a self-contained SVG of forces and torques with state boundaries",
+          "[runtime][plot]") {
   auto run = RunBundle("peg_in_hole/bundle.json");
   REQUIRE(run->loaded);
   PlotOptions o;
@@ -60,15 +67,20 @@ TEST_CASE("taught: values in the workflow's YAML form, with units", "[runtime][t
   b.name = "screwing";
   std::vector<TaughtValue> taught = {
       {"screw_m4", "torque", "N*m", tcc::model::Value::Scalar(2.5, tcc::model::dim::kTorque)},
-      {"screw_m4", "screw_pose", "", tcc::model::Value::MakePose(tcc::model::Pose{tcc::model::Vec3(0.4, 0.1, 0.05), Eigen::Quaterniond(0, 1, 0, 0)})}};
+      {"screw_m4", "screw_pose", "",
+       tcc::model::Value::MakePose(
+           tcc::model::Pose{tcc::model::Vec3(0.4, 0.1, 0.05), Eigen::Quaterniond(0, 1, 0, 0)})}};
   std::string yaml = RenderTaught(b, taught);
-  CHECK(yaml.find("tasks:\n  screw_m4:\n    params:\n      screw_pose: {position: [0.4 m, 0.1 m, 0.05 m], quaternion: [1, 0, 0, 0]}\n"
+  CHECK(yaml.find("tasks:\n  screw_m4:\n    params:\n      screw_pose: {position: [0.4 m, 0.1 m, "
+                  "0.05 m], quaternion: [1, 0, 0, 0]}\n"
                   "      torque: 2.5 N*m\n") != std::string::npos);
 }
 
 TEST_CASE("answers: lists per question kind, matched in order", "[runtime][operator]") {
-  std::string path = TempFile("dialogs: [repeat, {answer: continue, state: ask}]\ntrials: [no, yes]\n"
-                              "pauses: [{at: 1.5 s}, {state: t/b}]\n", ".yaml");
+  std::string path = TempFile(
+      "dialogs: [repeat, {answer: continue, state: ask}]\ntrials: [no, yes]\n"
+      "pauses: [{at: 1.5 s}, {state: t/b}]\n",
+      ".yaml");
   tcc::SourceManager sources;
   tcc::DiagnosticEngine diags;
   std::optional<AnswersFile> a = tcc::pipeline::LoadAnswers(path, sources, diags);
@@ -86,7 +98,8 @@ TEST_CASE("answers: lists per question kind, matched in order", "[runtime][opera
   CHECK_FALSE(op.Ask(q).error.empty());  // none left
   std::string bad = TempFile("dialogs: [maybe]\n", ".yaml");
   CHECK_FALSE(tcc::pipeline::LoadAnswers(bad, sources, diags));
-  CHECK(diags.Sorted().back().message.find("'maybe' is not one of continue, repeat, abort") != std::string::npos);
+  CHECK(diags.Sorted().back().message.find("'maybe' is not one of continue, repeat, abort") !=
+        std::string::npos);
 }
 
 TEST_CASE("inject: KIND@STATE[+SECONDS]", "[runtime][faults]") {

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "tcc/model/resolved.h"
-
 #include <nlohmann/json_fwd.hpp>
+
+#include "tcc/model/resolved.h"
 
 namespace tcc::emit {
 
@@ -14,13 +14,15 @@ struct ResolvedWriteOptions {
   std::string profile;
 };
 
-std::string WriteResolvedJson(const model::ResolvedProgram& program, const ResolvedWriteOptions& options);
+std::string WriteResolvedJson(const model::ResolvedProgram& program,
+                              const ResolvedWriteOptions& options);
 /// One parameter as `tcc resolve --format json` writes it.
 nlohmann::json ResolvedParamJson(const model::ResolvedParam& p);
 
 /// One parameter's value as a user reads it (in its display unit; poses in mm and degrees).
 std::string ResolvedParamDisplay(const model::ResolvedParam& p);
 
-std::string WriteResolvedText(const model::ResolvedProgram& program, const ResolvedWriteOptions& options);
+std::string WriteResolvedText(const model::ResolvedProgram& program,
+                              const ResolvedWriteOptions& options);
 
 }  // namespace tcc::emit

@@ -22,8 +22,8 @@ struct LoadBundleOptions {
 
 struct LoadedBundle {
   runtime::Bundle bundle;
-  std::string folder;                          // the bundle's folder ("" = the working directory)
-  std::map<std::string, model::Mesh> meshes;   // by part name, in metres
+  std::string folder;                         // the bundle's folder ("" = the working directory)
+  std::map<std::string, model::Mesh> meshes;  // by part name, in metres
 };
 
 /// Reads, parses and validates the bundle at \p path and (with load_meshes) its meshes. An

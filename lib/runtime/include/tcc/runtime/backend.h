@@ -25,7 +25,7 @@ struct Sensors {
   bool in_contact = false;  // any contact of the held part
   bool force_mode = false;
   bool moving = false;
-  double goal_distance = 0;  // distance of the TCP from the current motion goal (m)
+  double goal_distance = 0;      // distance of the TCP from the current motion goal (m)
   std::string gripper = "open";  // open, closed, failed
   std::string holding;           // the part held, "" when none
   std::string tool;              // the mounted tool, "" when none
@@ -42,7 +42,14 @@ struct Activity {
   long hand = 0;
 };
 
-enum class FaultKind { kTimeout, kCollision, kForceSpike, kSensorDropout, kGripperFail, kUserAbort };
+enum class FaultKind {
+  kTimeout,
+  kCollision,
+  kForceSpike,
+  kSensorDropout,
+  kGripperFail,
+  kUserAbort
+};
 std::string_view FaultKindName(FaultKind kind);
 bool ParseFaultKind(std::string_view text, FaultKind* kind);
 

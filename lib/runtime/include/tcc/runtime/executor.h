@@ -29,10 +29,10 @@ std::string ParseInjection(std::string_view text, Injection* out);
 std::vector<std::string> StatePaths(const Bundle& bundle);
 
 struct RunOptions {
-  bool teach = false;        // --teach: ask for taught parameters where they are needed
-  bool step = false;         // --step: pause before every state
-  double max_time = 3600;    // run-time limit (s); the run aborts beyond it
-  int sample_every = 10;     // cycles between pose/wrench samples (100 Hz at 1 kHz)
+  bool teach = false;      // --teach: ask for taught parameters where they are needed
+  bool step = false;       // --step: pause before every state
+  double max_time = 3600;  // run-time limit (s); the run aborts beyond it
+  int sample_every = 10;   // cycles between pose/wrench samples (100 Hz at 1 kHz)
   size_t max_state_entries = 1000000;
   std::vector<Injection> injections;
 };
@@ -49,10 +49,10 @@ struct RunResult {
   std::string final_node, final_path;  // where the run ended
   std::string reason;                  // why it failed, when it did
   std::vector<TaughtValue> taught;
-  std::vector<std::string> warnings;   // e.g. an injection whose state was never entered
+  std::vector<std::string> warnings;  // e.g. an injection whose state was never entered
 };
 
-RunResult Execute(const Bundle& bundle, const RunOptions& options, Backend& backend,
-                  Operator& op, EventSink& sink);
+RunResult Execute(const Bundle& bundle, const RunOptions& options, Backend& backend, Operator& op,
+                  EventSink& sink);
 
 }  // namespace tcc::runtime
