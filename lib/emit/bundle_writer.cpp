@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <set>
+
 #include <nlohmann/json.hpp>
 
 #include "tcc/emit/values.h"
@@ -17,8 +18,8 @@ namespace tcc::emit {
 
 namespace {
 
-using nlohmann::json;
 using model::Value;
+using nlohmann::json;
 
 // Names an expression may use while a task instance is being compiled.
 class Symbols {
@@ -51,7 +52,8 @@ json ValueOrExpr(const model::ExprText& text, const model::Type& want, const Sym
   }
   if (want.kind == model::ValueKind::kString) {
     // A string parameter takes text as is, unless it names a string symbol.
-    const model::Symbol* s = IsIdentifier(text.text) && !text.quoted ? symbols.Lookup()(text.text) : nullptr;
+    const model::Symbol* s =
+        IsIdentifier(text.text) && !text.quoted ? symbols.Lookup()(text.text) : nullptr;
     if (!s || s->type.kind != model::ValueKind::kString) return ValueJson(Value::String(text.text));
   }
   e = model::ParseExpr(text, diags);
@@ -64,7 +66,8 @@ json ValueOrExpr(const model::ExprText& text, const model::Type& want, const Sym
   Value c;
   if (v && model::CoerceValue(*v, want, dialect, &c)) return ValueJson(c);
   if (v) {
-    diags.Report(DiagCode::kExprTypeMismatch, text.loc, what + " must be " + WithArticle(want.ToString()));
+    diags.Report(DiagCode::kExprTypeMismatch, text.loc,
+                 what + " must be " + WithArticle(want.ToString()));
     return json();
   }
   json j = {{"type", std::string(model::ValueKindName(want.kind))}, {"expr", e->ToString()}};
@@ -82,7 +85,8 @@ Symbols InstanceSymbols(const model::TaskInstance& inst) {
     }
     s.Set(p.name, sym);
   }
-  s.Set("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true, "result"});
+  s.Set("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true,
+                                 "result"});
   return s;
 }
 
@@ -97,10 +101,14 @@ std::string FlowBinding(const model::ResolvedParam& p, const std::set<std::strin
 }
 
 json ParamJson(const model::ResolvedParam& p, const std::set<std::string>& flow) {
-  json j = {{"name", p.name}, {"type", std::string(model::ValueKindName(p.type.kind))},
-            {"set", std::string(model::ParamSetName(p.set))}, {"source", p.source}};
+  json j = {{"name", p.name},
+            {"type", std::string(model::ValueKindName(p.type.kind))},
+            {"set", std::string(model::ParamSetName(p.set))},
+            {"source", p.source}};
   std::string unit = model::SiUnitSymbol(p.type.dim);
-  if (!unit.empty() && (p.type.kind == model::ValueKind::kScalar || p.type.kind == model::ValueKind::kVec3)) j["unit"] = unit;
+  if (!unit.empty() &&
+      (p.type.kind == model::ValueKind::kScalar || p.type.kind == model::ValueKind::kVec3))
+    j["unit"] = unit;
   switch (p.state) {
     case model::ResolvedParam::State::kValue:
       if (p.value) j["value"] = ValueJson(*p.value)["value"];
@@ -108,8 +116,11 @@ json ParamJson(const model::ResolvedParam& p, const std::set<std::string>& flow)
     case model::ResolvedParam::State::kRuntime:
       if (!p.output) j["expr"] = p.expr;  // an output is written by its skill, not computed
       break;
-    case model::ResolvedParam::State::kTaught: j["teach"] = true; break;
-    case model::ResolvedParam::State::kMissing: break;
+    case model::ResolvedParam::State::kTaught:
+      j["teach"] = true;
+      break;
+    case model::ResolvedParam::State::kMissing:
+      break;
   }
   if (std::string b = FlowBinding(p, flow); !b.empty()) j["binding"] = b;
   if (p.hidden) j["hidden"] = true;
@@ -119,32 +130,42 @@ json ParamJson(const model::ResolvedParam& p, const std::set<std::string>& flow)
 
 class TaskFsmWriter {
  public:
-  TaskFsmWriter(const model::Project& project, const model::Skill& skill, const model::TaskInstance& inst,
-                DiagnosticEngine& diags)
-      : project_(project), skill_(skill), inst_(inst), diags_(diags), symbols_(InstanceSymbols(inst)),
+  TaskFsmWriter(const model::Project& project, const model::Skill& skill,
+                const model::TaskInstance& inst, DiagnosticEngine& diags)
+      : project_(project),
+        skill_(skill),
+        inst_(inst),
+        diags_(diags),
+        symbols_(InstanceSymbols(inst)),
         dialect_(skill.teaching_dialect ? model::Dialect::kTeaching : model::Dialect::kTcc) {}
 
   json Write() {
     json states = json::array();
     for (const model::SkillNode& n : skill_.nodes) {
-      if (n.kind == model::SkillNode::Kind::kInitial || n.kind == model::SkillNode::Kind::kMerge) continue;
+      if (n.kind == model::SkillNode::Kind::kInitial || n.kind == model::SkillNode::Kind::kMerge)
+        continue;
       states.push_back(State(n));
     }
     json transitions = json::array();
     for (const model::SkillTransition& t : skill_.transitions) {
       const model::SkillNode* from = skill_.FindNode(t.from);
-      if (!from || from->kind == model::SkillNode::Kind::kInitial || from->kind == model::SkillNode::Kind::kMerge ||
+      if (!from || from->kind == model::SkillNode::Kind::kInitial ||
+          from->kind == model::SkillNode::Kind::kMerge ||
           from->kind == model::SkillNode::Kind::kDecision) {
-        continue;  // initial and merge exits are folded into their targets; decisions carry then/else
+        continue;  // initial and merge exits are folded into their targets; decisions carry
+                   // then/else
       }
-      json j = {{"from", t.from}, {"to", Resolve(t.to)}, {"on", t.on.empty() ? DefaultEvent(*from) : t.on}};
+      json j = {{"from", t.from},
+                {"to", Resolve(t.to)},
+                {"on", t.on.empty() ? DefaultEvent(*from) : t.on}};
       json calls = json::array();
       for (const model::TransitionCall& c : t.calls) {
         const model::AtomicSkill* a = project_.FindAtomicSkill(c.call);
         json args = json::object();
         for (const model::Argument& arg : c.args) {
           const model::ParamDecl* d = a ? a->FindParam(arg.name) : nullptr;
-          json v = ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_, dialect_, diags_, "argument " + Quote(arg.name));
+          json v = ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_, dialect_, diags_,
+                               "argument " + Quote(arg.name));
           args[arg.name] = CallArg(v);
         }
         calls.push_back({{"call", c.call}, {"args", args}});
@@ -155,7 +176,8 @@ class TaskFsmWriter {
       const model::AtomicSkill* ta = to ? project_.FindAtomicSkill(to->call) : nullptr;
       for (const model::Argument& arg : t.configure) {
         const model::ParamDecl* d = ta ? ta->FindParam(arg.name) : nullptr;
-        configure[arg.name] = ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_, dialect_, diags_, Quote(arg.name));
+        configure[arg.name] = ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_,
+                                          dialect_, diags_, Quote(arg.name));
       }
       j["configure"] = configure;
       transitions.push_back(j);
@@ -201,21 +223,25 @@ class TaskFsmWriter {
         s["kind"] = "decision";
         model::Type b{model::ValueKind::kBool, {}, false};
         json c = ValueOrExpr(n.condition, b, symbols_, dialect_, diags_, "condition");
-        s["condition"] = c.contains("expr") ? c["expr"] : json(c.value("value", false) ? "true" : "false");
+        s["condition"] =
+            c.contains("expr") ? c["expr"] : json(c.value("value", false) ? "true" : "false");
         for (const auto& t : skill_.transitions) {
           if (t.from != n.name) continue;
           s[t.on == "false" ? "else" : "then"] = Resolve(t.to);
         }
         return s;
       }
-      default: break;
+      default:
+        break;
     }
     const model::AtomicSkill* atomic = project_.FindAtomicSkill(n.call);
     if (!atomic) {
       s["kind"] = "command";
       s["command"] = n.call;
       json args = json::object();
-      for (const model::Argument& a : n.args) args[a.name] = ValueOrExpr(a.value, model::Type{model::ValueKind::kScalar, {}, true}, symbols_, dialect_, diags_, Quote(a.name));
+      for (const model::Argument& a : n.args)
+        args[a.name] = ValueOrExpr(a.value, model::Type{model::ValueKind::kScalar, {}, true},
+                                   symbols_, dialect_, diags_, Quote(a.name));
       s["args"] = args;
       return s;
     }
@@ -234,9 +260,11 @@ class TaskFsmWriter {
         // The instance parameter the skill writes its result into.
         v = {{"type", "string"}, {"value", given ? given->value.text : p.name}};
       } else if (given) {
-        v = ValueOrExpr(given->value, p.type, symbols_, dialect_, diags_, "argument " + Quote(p.name) + " of state " + Quote(n.name));
+        v = ValueOrExpr(given->value, p.type, symbols_, dialect_, diags_,
+                        "argument " + Quote(p.name) + " of state " + Quote(n.name));
       } else if (p.default_value) {
-        v = ValueOrExpr(*p.default_value, p.type, config_symbols, model::Dialect::kTcc, diags_, "default of " + Quote(p.name));
+        v = ValueOrExpr(*p.default_value, p.type, config_symbols, model::Dialect::kTcc, diags_,
+                        "default of " + Quote(p.name));
       } else {
         continue;  // configured by an incoming transition, or reported by the checks
       }
@@ -244,8 +272,10 @@ class TaskFsmWriter {
       if (v.contains("value") && !p.output) {
         // Constants feed the monitors' settings.
         model::Symbol sym{p.type, std::nullopt, false, "config"};
-        if (std::optional<Value> val = FromJson(v, p.type)) sym.value = val;
-        else sym.runtime = true;
+        if (std::optional<Value> val = FromJson(v, p.type))
+          sym.value = val;
+        else
+          sym.runtime = true;
         config_symbols.Set(p.name, sym);
       } else {
         config_symbols.Set(p.name, model::Symbol{p.type, std::nullopt, true, "config"});
@@ -260,15 +290,19 @@ class TaskFsmWriter {
       json mj = {{"event", m.event}, {"kind", m.kind}};
       for (const model::Argument& a : m.args) {
         DiagnosticEngine quiet;  // monitor settings were checked with the atomic skill
-        json v = ValueOrExpr(a.value, model::Type{model::ValueKind::kScalar, {}, true}, config_symbols, model::Dialect::kTcc, quiet, Quote(a.name));
+        json v = ValueOrExpr(a.value, model::Type{model::ValueKind::kScalar, {}, true},
+                             config_symbols, model::Dialect::kTcc, quiet, Quote(a.name));
         if (v.is_null()) {
           // Not a scalar: vectors and strings.
           auto e = model::ParseExpr(a.value, quiet);
           if (e) {
             model::CheckOptions o;
             model::CheckExpr(*e, a.value, config_symbols.Lookup(), o, quiet);
-            if (auto val = model::FoldExpr(e, config_symbols.Lookup(), model::Dialect::kTcc)) v = ValueJson(*val);
-            else v = {{"type", std::string(model::ValueKindName(e->type.kind))}, {"expr", e->ToString()}};
+            if (auto val = model::FoldExpr(e, config_symbols.Lookup(), model::Dialect::kTcc))
+              v = ValueJson(*val);
+            else
+              v = {{"type", std::string(model::ValueKindName(e->type.kind))},
+                   {"expr", e->ToString()}};
           }
         }
         mj[a.name] = v.contains("value") ? v["value"] : v;
@@ -280,7 +314,9 @@ class TaskFsmWriter {
     if (!n.model_actions.empty()) {
       json acts = json::array();
       for (const auto& a : n.model_actions) {
-        acts.push_back({{"action", a.kind == model::ModelAction::Kind::kAttach ? "attach" : "detach"}, {"model", a.model}});
+        acts.push_back(
+            {{"action", a.kind == model::ModelAction::Kind::kAttach ? "attach" : "detach"},
+             {"model", a.model}});
       }
       s["model_actions"] = acts;
     }
@@ -293,8 +329,10 @@ class TaskFsmWriter {
     std::string question = "continue?";
     for (const model::Argument& a : n.args) {
       if (a.name != "message") continue;
-      json v = ValueOrExpr(a.value, model::Type{model::ValueKind::kString, {}, false}, symbols_, dialect_, diags_, "argument 'message'");
-      question = v.contains("value") && v["value"].is_string() ? v["value"].get<std::string>() : a.value.text;
+      json v = ValueOrExpr(a.value, model::Type{model::ValueKind::kString, {}, false}, symbols_,
+                           dialect_, diags_, "argument 'message'");
+      question = v.contains("value") && v["value"].is_string() ? v["value"].get<std::string>()
+                                                               : a.value.text;
     }
     s["dialog"] = question;
     return s;
@@ -311,14 +349,22 @@ class TaskFsmWriter {
     if (!j.contains("value")) return std::nullopt;
     const json& v = j["value"];
     switch (t.kind) {
-      case model::ValueKind::kScalar: return v.is_number() ? std::optional<Value>(Value::Scalar(v.get<double>(), t.dim)) : std::nullopt;
-      case model::ValueKind::kInt: return v.is_number() ? std::optional<Value>(Value::Int(v.get<long>())) : std::nullopt;
-      case model::ValueKind::kBool: return v.is_boolean() ? std::optional<Value>(Value::Bool(v.get<bool>())) : std::nullopt;
-      case model::ValueKind::kString: return v.is_string() ? std::optional<Value>(Value::String(v.get<std::string>())) : std::nullopt;
+      case model::ValueKind::kScalar:
+        return v.is_number() ? std::optional<Value>(Value::Scalar(v.get<double>(), t.dim))
+                             : std::nullopt;
+      case model::ValueKind::kInt:
+        return v.is_number() ? std::optional<Value>(Value::Int(v.get<long>())) : std::nullopt;
+      case model::ValueKind::kBool:
+        return v.is_boolean() ? std::optional<Value>(Value::Bool(v.get<bool>())) : std::nullopt;
+      case model::ValueKind::kString:
+        return v.is_string() ? std::optional<Value>(Value::String(v.get<std::string>()))
+                             : std::nullopt;
       case model::ValueKind::kVec3:
-        if (v.is_array() && v.size() == 3) return Value::Vector(model::Vec3(v[0], v[1], v[2]), t.dim);
+        if (v.is_array() && v.size() == 3)
+          return Value::Vector(model::Vec3(v[0], v[1], v[2]), t.dim);
         return std::nullopt;
-      default: return std::nullopt;
+      default:
+        return std::nullopt;
     }
   }
 
@@ -358,17 +404,23 @@ json CylindersJson(const model::Part& part, const model::Mesh* mesh) {
   json out = json::array();
   for (const model::Feature& f : part.features) {
     const model::Primitive& c = f.primitive;
-    if (c.kind != model::PrimitiveKind::kCylinder || c.radius <= 0 || c.parameter_range.size() < 4) continue;
+    if (c.kind != model::PrimitiveKind::kCylinder || c.radius <= 0 || c.parameter_range.size() < 4)
+      continue;
     model::Pose inv = f.frame.Inverse();
     model::Vec3 center = inv.Apply(c.center), axis = inv.ApplyDirection(c.axis.normalized());
-    if (std::abs(std::abs(axis.z()) - 1) > 1e-6 || std::hypot(center.x(), center.y()) > 1e-6) continue;
-    double z0 = center.z() + axis.z() * c.parameter_range[2], z1 = center.z() + axis.z() * c.parameter_range[3];
+    if (std::abs(std::abs(axis.z()) - 1) > 1e-6 || std::hypot(center.x(), center.y()) > 1e-6)
+      continue;
+    double z0 = center.z() + axis.z() * c.parameter_range[2],
+           z1 = center.z() + axis.z() * c.parameter_range[3];
     if (z0 > z1) std::swap(z0, z1);
     if (z1 - z0 < 1e-6) continue;
-    json j = {{"feature", f.name}, {"radius", Clean(c.radius)}, {"from", Clean(z0)}, {"to", Clean(z1)}};
+    json j = {
+        {"feature", f.name}, {"radius", Clean(c.radius)}, {"from", Clean(z0)}, {"to", Clean(z1)}};
     if (mesh && mesh->closed()) {
       double eps = std::min(1e-3, 0.25 * c.radius), mid = 0.5 * (z0 + z1);
-      auto at = [&](double r, double z) { return InsideMesh(*mesh, f.frame.Apply(model::Vec3(r, 0, z))); };
+      auto at = [&](double r, double z) {
+        return InsideMesh(*mesh, f.frame.Apply(model::Vec3(r, 0, z)));
+      };
       bool outer = at(c.radius + eps, mid), inner = at(c.radius - eps, mid);
       if (outer == inner) continue;  // not a mating surface the simulator can use
       if (outer) {
@@ -384,10 +436,13 @@ json CylindersJson(const model::Part& part, const model::Mesh* mesh) {
 json PartsJson(const model::Project& project, std::vector<BundleFile>* files) {
   std::vector<const model::Part*> parts;
   for (const auto& p : project.parts) parts.push_back(&p);
-  std::sort(parts.begin(), parts.end(), [](const model::Part* a, const model::Part* b) { return a->name < b->name; });
+  std::sort(parts.begin(), parts.end(),
+            [](const model::Part* a, const model::Part* b) { return a->name < b->name; });
   json out = json::array();
   for (const model::Part* p : parts) {
-    json j = {{"name", p->name}, {"fixed", p->fixed}, {"assembled", PoseJson(p->pose)},
+    json j = {{"name", p->name},
+              {"fixed", p->fixed},
+              {"assembled", PoseJson(p->pose)},
               {"start", PoseJson(p->start ? *p->start : p->pose)}};
     if (p->mesh && p->mesh->mesh_index >= 0) {
       std::string path = "meshes/" + p->name + ".stl";
@@ -399,7 +454,8 @@ json PartsJson(const model::Project& project, std::vector<BundleFile>* files) {
     json features = json::object();
     for (const auto& f : p->features) features[f.name] = PoseJson(f.frame);
     j["features"] = features;
-    const model::Mesh* mesh = p->mesh && p->mesh->mesh_index >= 0 ? &project.meshes[p->mesh->mesh_index] : nullptr;
+    const model::Mesh* mesh =
+        p->mesh && p->mesh->mesh_index >= 0 ? &project.meshes[p->mesh->mesh_index] : nullptr;
     json cylinders = CylindersJson(*p, mesh);
     if (!cylinders.empty()) j["cylinders"] = cylinders;
     out.push_back(j);
@@ -416,7 +472,8 @@ json ControllerJson(const model::Project& project, const std::string& profile) {
   j["implements"] = implements;
   for (const auto& c : p->commands) {
     json args = json::array();
-    for (const auto& a : c.args) args.push_back({{"name", a.name}, {"type", a.type}, {"length", a.length}, {"out", a.out}});
+    for (const auto& a : c.args)
+      args.push_back({{"name", a.name}, {"type", a.type}, {"length", a.length}, {"out", a.out}});
     j["commands"].push_back({{"name", c.name}, {"returns", c.returns}, {"args", args}});
   }
   return j;
@@ -430,17 +487,35 @@ json WorkflowJson(const model::ResolvedProgram& program, const std::vector<std::
     for (const model::FlatNode& n : program.workflow.nodes) {
       json j = {{"name", n.name}};
       switch (n.kind) {
-        case model::FlatNode::Kind::kTask: j["kind"] = "task"; j["task"] = n.instance; j["next"] = n.next; break;
-        case model::FlatNode::Kind::kDecision: j["kind"] = "decision"; j["condition"] = n.condition; j["then"] = n.then_node; j["else"] = n.else_node; break;
-        case model::FlatNode::Kind::kMerge: j["kind"] = "merge"; j["next"] = n.next; break;
-        case model::FlatNode::Kind::kFinal: j["kind"] = "final"; j["outcome"] = n.outcome; break;
+        case model::FlatNode::Kind::kTask:
+          j["kind"] = "task";
+          j["task"] = n.instance;
+          j["next"] = n.next;
+          break;
+        case model::FlatNode::Kind::kDecision:
+          j["kind"] = "decision";
+          j["condition"] = n.condition;
+          j["then"] = n.then_node;
+          j["else"] = n.else_node;
+          break;
+        case model::FlatNode::Kind::kMerge:
+          j["kind"] = "merge";
+          j["next"] = n.next;
+          break;
+        case model::FlatNode::Kind::kFinal:
+          j["kind"] = "final";
+          j["outcome"] = n.outcome;
+          break;
       }
       nodes.push_back(j);
     }
   } else {
     // Made from the plan: the task instances one after the other.
     for (size_t i = 0; i < order.size(); ++i) {
-      nodes.push_back({{"name", order[i]}, {"kind", "task"}, {"task", order[i]}, {"next", i + 1 < order.size() ? order[i + 1] : "end"}});
+      nodes.push_back({{"name", order[i]},
+                       {"kind", "task"},
+                       {"task", order[i]},
+                       {"next", i + 1 < order.size() ? order[i + 1] : "end"}});
     }
     nodes.push_back({{"name", "end"}, {"kind", "final"}, {"outcome", "success"}});
     initial = order.empty() ? "end" : order.front();
@@ -494,16 +569,21 @@ BundleOutput WriteBundle(const BundleInput& in, DiagnosticEngine& diags) {
   bundle["tools"] = tools;
   json agents = json::array();
   for (const auto& a : project.cell.agents) {
-    agents.push_back({{"name", a.name}, {"kind", a.kind == model::Agent::Kind::kHuman ? "human" : "robot"}, {"can", a.can}});
+    agents.push_back({{"name", a.name},
+                      {"kind", a.kind == model::Agent::Kind::kHuman ? "human" : "robot"},
+                      {"can", a.can}});
   }
-  if (project.cell.agents.empty()) agents.push_back({{"name", "robot"}, {"kind", "robot"}, {"can", json::array()}});
+  if (project.cell.agents.empty())
+    agents.push_back({{"name", "robot"}, {"kind", "robot"}, {"can", json::array()}});
   bundle["agents"] = agents;
   json flow = json::array();
   for (const auto& f : program.flow) {
     // A flow parameter without a value is written while the program runs (an output).
     json j = {{"name", f.path}, {"type", std::string(model::ValueKindName(f.type.kind))}};
     std::string unit = model::SiUnitSymbol(f.type.dim);
-    if (!unit.empty() && (f.type.kind == model::ValueKind::kScalar || f.type.kind == model::ValueKind::kVec3)) j["unit"] = unit;
+    if (!unit.empty() &&
+        (f.type.kind == model::ValueKind::kScalar || f.type.kind == model::ValueKind::kVec3))
+      j["unit"] = unit;
     if (f.value && !f.runtime) j["value"] = ValueJson(*f.value)["value"];
     flow.push_back(j);
   }
@@ -524,7 +604,8 @@ BundleOutput WriteBundle(const BundleInput& in, DiagnosticEngine& diags) {
     auto it = by_path.find(path);
     if (it == by_path.end()) continue;
     const model::TaskInstance& inst = *it->second;
-    const model::Task* task = inst.task.empty() ? nullptr : &project.tasks[project.FindTask(inst.task)];
+    const model::Task* task =
+        inst.task.empty() ? nullptr : &project.tasks[project.FindTask(inst.task)];
     const model::Skill* skill = project.FindSkill(inst.skill);
     json j = {{"name", inst.path}, {"skill", inst.skill}};
     j["type"] = task ? std::string(model::TaskTypeName(task->type)) : "skill";
@@ -546,7 +627,10 @@ BundleOutput WriteBundle(const BundleInput& in, DiagnosticEngine& diags) {
   if (in.has_schedule) {
     json steps = json::array();
     for (const auto& s : in.schedule) {
-      steps.push_back({{"task", s.task}, {"agent", s.agent}, {"start", {Clean(s.start_lo), Clean(s.start_hi)}}, {"end", {Clean(s.end_lo), Clean(s.end_hi)}}});
+      steps.push_back({{"task", s.task},
+                       {"agent", s.agent},
+                       {"start", {Clean(s.start_lo), Clean(s.start_hi)}},
+                       {"end", {Clean(s.end_lo), Clean(s.end_hi)}}});
     }
     bundle["schedule"] = {{"makespan", Clean(in.makespan)}, {"steps", steps}};
   }

@@ -48,7 +48,8 @@ double CoerceScalar(double x, bool poly, const Dimension& target, Dialect dialec
 }
 
 Vec3 CoerceVec(const Vec3& v, bool poly, const Dimension& target, Dialect dialect) {
-  return Vec3(CoerceScalar(v.x(), poly, target, dialect), CoerceScalar(v.y(), poly, target, dialect),
+  return Vec3(CoerceScalar(v.x(), poly, target, dialect),
+              CoerceScalar(v.y(), poly, target, dialect),
               CoerceScalar(v.z(), poly, target, dialect));
 }
 
@@ -60,7 +61,8 @@ Eigen::Matrix3d RotFromRpy(const Vec3& rpy) {
 
 Vec3 RpyFromRot(const Eigen::Matrix3d& m) {
   double pitch = std::asin(std::clamp(-m(2, 0), -1.0, 1.0));
-  if (std::abs(m(2, 0)) < 1 - 1e-12) return Vec3(std::atan2(m(2, 1), m(2, 2)), pitch, std::atan2(m(1, 0), m(0, 0)));
+  if (std::abs(m(2, 0)) < 1 - 1e-12)
+    return Vec3(std::atan2(m(2, 1), m(2, 2)), pitch, std::atan2(m(1, 0), m(0, 0)));
   return Vec3(0, pitch, std::atan2(-m(0, 1), m(1, 1)));
 }
 
@@ -80,15 +82,18 @@ struct Builtin {
 
 bool Want(const std::vector<Type>& a, size_t n, std::string* why) {
   if (a.size() == n) return true;
-  *why = "takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") + ", not " + std::to_string(a.size());
+  *why = "takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") + ", not " +
+         std::to_string(a.size());
   return false;
 }
 
 bool WantKind(const Type& t, ValueKind k, const Dimension* d, const char* what, std::string* why) {
   Type want{k, d ? *d : Dimension{}, false};
   if (t.kind == k && (!d || t.poly || t.dim == *d)) return true;
-  if (k == ValueKind::kScalar && t.kind == ValueKind::kInt && (!d || d->dimensionless())) return true;
-  *why = std::string("expects ") + what + " (" + want.ToString() + "), not " + WithArticle(t.ToString());
+  if (k == ValueKind::kScalar && t.kind == ValueKind::kInt && (!d || d->dimensionless()))
+    return true;
+  *why = std::string("expects ") + what + " (" + want.ToString() + "), not " +
+         WithArticle(t.ToString());
   return false;
 }
 
@@ -99,13 +104,17 @@ const std::vector<Builtin>& Builtins() {
   static const std::vector<Builtin> kBuiltins = {
       {"xyz", "xyz(pose) -> vec3 of length",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why))
+           return std::nullopt;
          return Vector(kLen);
        },
-       [](const std::vector<Value>& a, Dialect) { return Value::Vector(a[0].pose.position, kLen); }},
+       [](const std::vector<Value>& a, Dialect) {
+         return Value::Vector(a[0].pose.position, kLen);
+       }},
       {"rpy", "rpy(pose) -> vec3 of angle",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why))
+           return std::nullopt;
          return Vector(kAng);
        },
        [](const std::vector<Value>& a, Dialect) {
@@ -113,7 +122,9 @@ const std::vector<Builtin>& Builtins() {
        }},
       {"rotFromRpy", "rotFromRpy(vec3 of angle) -> rotation",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kVec3, &kAng, "roll, pitch, yaw angles", why)) return std::nullopt;
+         if (!Want(a, 1, why) ||
+             !WantKind(a[0], ValueKind::kVec3, &kAng, "roll, pitch, yaw angles", why))
+           return std::nullopt;
          return Of(ValueKind::kRotation);
        },
        [](const std::vector<Value>& a, Dialect d) {
@@ -121,10 +132,13 @@ const std::vector<Builtin>& Builtins() {
        }},
       {"rpyFromRot", "rpyFromRot(rotation) -> vec3 of angle",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kRotation, nullptr, "a rotation", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kRotation, nullptr, "a rotation", why))
+           return std::nullopt;
          return Vector(kAng);
        },
-       [](const std::vector<Value>& a, Dialect) { return Value::Vector(RpyFromRot(a[0].r), kAng); }},
+       [](const std::vector<Value>& a, Dialect) {
+         return Value::Vector(RpyFromRot(a[0].r), kAng);
+       }},
       {"pose", "pose(vec3 of length[, vec3 of angle | rotation]) -> pose",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
          if (a.empty() || a.size() > 2) {
@@ -133,14 +147,18 @@ const std::vector<Builtin>& Builtins() {
          }
          if (!WantKind(a[0], ValueKind::kVec3, &kLen, "a position", why)) return std::nullopt;
          if (a.size() == 2 && a[1].kind != ValueKind::kRotation &&
-             !WantKind(a[1], ValueKind::kVec3, &kAng, "roll, pitch, yaw angles or a rotation", why)) {
+             !WantKind(a[1], ValueKind::kVec3, &kAng, "roll, pitch, yaw angles or a rotation",
+                       why)) {
            return std::nullopt;
          }
          return Of(ValueKind::kPose);
        },
        [](const std::vector<Value>& a, Dialect d) {
          Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-         if (a.size() == 2) r = a[1].type.kind == ValueKind::kRotation ? a[1].r : RotFromRpy(CoerceVec(a[1].v, a[1].type.poly, kAng, d));
+         if (a.size() == 2)
+           r = a[1].type.kind == ValueKind::kRotation
+                   ? a[1].r
+                   : RotFromRpy(CoerceVec(a[1].v, a[1].type.poly, kAng, d));
          return PoseValue(a[0].v, r);
        }},
       {"inv", "inv(pose | rotation)",
@@ -158,25 +176,34 @@ const std::vector<Builtin>& Builtins() {
        }},
       {"rot", "rot(pose) -> rotation",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kPose, nullptr, "a pose", why))
+           return std::nullopt;
          return Of(ValueKind::kRotation);
        },
-       [](const std::vector<Value>& a, Dialect) { return Value::Rotation(a[0].pose.rotation.toRotationMatrix()); }},
+       [](const std::vector<Value>& a, Dialect) {
+         return Value::Rotation(a[0].pose.rotation.toRotationMatrix());
+       }},
       {"norm", "norm(vec3) -> scalar",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kVec3, nullptr, "a vector", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kVec3, nullptr, "a vector", why))
+           return std::nullopt;
          return Type{ValueKind::kScalar, a[0].dim, a[0].poly};
        },
-       [](const std::vector<Value>& a, Dialect) { return Value::Scalar(a[0].v.norm(), a[0].type.dim, a[0].type.poly); }},
+       [](const std::vector<Value>& a, Dialect) {
+         return Value::Scalar(a[0].v.norm(), a[0].type.dim, a[0].type.poly);
+       }},
       {"abs", "abs(scalar) -> scalar",
        [](const std::vector<Type>& a, std::string* why) -> std::optional<Type> {
-         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kScalar, nullptr, "a number", why)) return std::nullopt;
+         if (!Want(a, 1, why) || !WantKind(a[0], ValueKind::kScalar, nullptr, "a number", why))
+           return std::nullopt;
          return a[0];
        },
        [](const std::vector<Value>& a, Dialect) {
          Value v = a[0];
-         if (v.type.kind == ValueKind::kInt) v.i = std::labs(v.i);
-         else v.s = std::abs(v.s);
+         if (v.type.kind == ValueKind::kInt)
+           v.i = std::labs(v.i);
+         else
+           v.s = std::abs(v.s);
          return v;
        }},
   };
@@ -208,7 +235,8 @@ const AxisOffset* FindAxisOffset(std::string_view name) {
 
 class Checker {
  public:
-  Checker(const ExprText& src, const SymbolLookup& lookup, const CheckOptions& options, DiagnosticEngine& diags)
+  Checker(const ExprText& src, const SymbolLookup& lookup, const CheckOptions& options,
+          DiagnosticEngine& diags)
       : src_(src), lookup_(lookup), options_(options), diags_(diags) {}
 
   bool Check(Expr& e) {
@@ -220,12 +248,18 @@ class Checker {
     for (auto& a : e.args) ok &= Check(*a);
     if (!ok) return false;
     switch (e.kind) {
-      case Expr::Kind::kVariable: return CheckVariable(e);
-      case Expr::Kind::kUnary: return CheckUnary(e);
-      case Expr::Kind::kBinary: return CheckBinary(e);
-      case Expr::Kind::kCall: return CheckCall(e);
-      case Expr::Kind::kVector: return CheckVector(e);
-      default: return true;
+      case Expr::Kind::kVariable:
+        return CheckVariable(e);
+      case Expr::Kind::kUnary:
+        return CheckUnary(e);
+      case Expr::Kind::kBinary:
+        return CheckBinary(e);
+      case Expr::Kind::kCall:
+        return CheckCall(e);
+      case Expr::Kind::kVector:
+        return CheckVector(e);
+      default:
+        return true;
     }
   }
 
@@ -239,9 +273,10 @@ class Checker {
     const Symbol* s = lookup_(e.name);
     if (!s) {
       std::string guess = ClosestMatch(e.name, options_.known_names);
-      Diagnostic& d = diags_.Report(DiagCode::kExprUnknownName, ExprLoc(src_, e.offset, e.length),
-                                    "unknown name " + Quote(e.name) + " in " + Quote(src_.text) +
-                                        (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+      Diagnostic& d =
+          diags_.Report(DiagCode::kExprUnknownName, ExprLoc(src_, e.offset, e.length),
+                        "unknown name " + Quote(e.name) + " in " + Quote(src_.text) +
+                            (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
       if (!guess.empty()) d.fix = FixHint{ExprLoc(src_, e.offset, e.length), guess};
       return false;
     }
@@ -252,12 +287,15 @@ class Checker {
   bool CheckUnary(Expr& e) {
     const Type& t = e.args[0]->type;
     if (e.name == "!") {
-      if (!IsBoolish(t)) return Fail(DiagCode::kExprTypeMismatch, e, "'!' needs a boolean, not " + WithArticle(t.ToString()));
+      if (!IsBoolish(t))
+        return Fail(DiagCode::kExprTypeMismatch, e,
+                    "'!' needs a boolean, not " + WithArticle(t.ToString()));
       e.type = Of(ValueKind::kBool);
       return true;
     }
     if (!IsNumeric(t) && t.kind != ValueKind::kVec3) {
-      return Fail(DiagCode::kExprTypeMismatch, e, "'-' needs a number or a vector, not " + WithArticle(t.ToString()));
+      return Fail(DiagCode::kExprTypeMismatch, e,
+                  "'-' needs a number or a vector, not " + WithArticle(t.ToString()));
     }
     e.type = t;
     return true;
@@ -269,7 +307,8 @@ class Checker {
     const std::string& op = e.name;
     auto mismatch = [&]() {
       return Fail(DiagCode::kExprTypeMismatch, e,
-                  "'" + op + "' cannot combine " + WithArticle(a.ToString()) + " and " + WithArticle(b.ToString()));
+                  "'" + op + "' cannot combine " + WithArticle(a.ToString()) + " and " +
+                      WithArticle(b.ToString()));
     };
     Dimension d;
     bool poly;
@@ -281,10 +320,14 @@ class Checker {
     if (op == "==" || op == "!=" || op == "<" || op == "<=" || op == ">" || op == ">=") {
       bool ordered = op != "==" && op != "!=";
       if (IsNumeric(a) && IsNumeric(b)) {
-        if (a.kind == ValueKind::kScalar && b.kind == ValueKind::kScalar && !Unify(a, b, &d, &poly)) {
-          return Fail(DiagCode::kExprUnitMismatch, e, "'" + op + "' compares " + WithArticle(a.ToString()) + " with " + WithArticle(b.ToString()));
+        if (a.kind == ValueKind::kScalar && b.kind == ValueKind::kScalar &&
+            !Unify(a, b, &d, &poly)) {
+          return Fail(DiagCode::kExprUnitMismatch, e,
+                      "'" + op + "' compares " + WithArticle(a.ToString()) + " with " +
+                          WithArticle(b.ToString()));
         }
-      } else if (ordered || a.kind != b.kind || (a.kind != ValueKind::kBool && a.kind != ValueKind::kString)) {
+      } else if (ordered || a.kind != b.kind ||
+                 (a.kind != ValueKind::kBool && a.kind != ValueKind::kString)) {
         return mismatch();
       }
       e.type = Of(ValueKind::kBool);
@@ -295,21 +338,26 @@ class Checker {
         e.type = Of(ValueKind::kInt);
         return true;
       }
-      if ((IsNumeric(a) && IsNumeric(b)) || (a.kind == ValueKind::kVec3 && b.kind == ValueKind::kVec3)) {
+      if ((IsNumeric(a) && IsNumeric(b)) ||
+          (a.kind == ValueKind::kVec3 && b.kind == ValueKind::kVec3)) {
         Type ta = a.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : a;
         Type tb = b.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : b;
         if (!Unify(ta, tb, &d, &poly)) {
-          return Fail(DiagCode::kExprUnitMismatch, e, "'" + op + "' adds " + WithArticle(a.ToString()) + " and " + WithArticle(b.ToString()));
+          return Fail(DiagCode::kExprUnitMismatch, e,
+                      "'" + op + "' adds " + WithArticle(a.ToString()) + " and " +
+                          WithArticle(b.ToString()));
         }
         e.type = Type{a.kind == ValueKind::kVec3 ? ValueKind::kVec3 : ValueKind::kScalar, d, poly};
         return true;
       }
-      if (a.kind == ValueKind::kPose && b.kind == ValueKind::kPose && options_.dialect == Dialect::kTeaching) {
+      if (a.kind == ValueKind::kPose && b.kind == ValueKind::kPose &&
+          options_.dialect == Dialect::kTeaching) {
         e.type = Of(ValueKind::kPose);  // the teachingPlugin adds frames component-wise
         return true;
       }
       if (a.kind == ValueKind::kPose && b.kind == ValueKind::kPose) {
-        return Fail(DiagCode::kExprTypeMismatch, e, "poses do not add; compose them with '*' (or offset with along_x/y/z)");
+        return Fail(DiagCode::kExprTypeMismatch, e,
+                    "poses do not add; compose them with '*' (or offset with along_x/y/z)");
       }
       return mismatch();
     }
@@ -318,7 +366,9 @@ class Checker {
         e.type = Of(ValueKind::kInt);
         return true;
       }
-      auto num = [](const Type& t) { return t.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : t; };
+      auto num = [](const Type& t) {
+        return t.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : t;
+      };
       Type ta = num(a), tb = num(b);
       if (ta.kind == ValueKind::kScalar && tb.kind == ValueKind::kScalar) {
         e.type = Type{ValueKind::kScalar, ta.dim * tb.dim, ta.poly && tb.poly};
@@ -345,16 +395,22 @@ class Checker {
         return true;
       }
       if (a.kind == ValueKind::kPose && b.kind == ValueKind::kVec3) {
-        if (!b.poly && !(b.dim == kLen)) return Fail(DiagCode::kExprUnitMismatch, e, "a pose transforms points (vec3 of length), not " + WithArticle(b.ToString()));
+        if (!b.poly && !(b.dim == kLen))
+          return Fail(
+              DiagCode::kExprUnitMismatch, e,
+              "a pose transforms points (vec3 of length), not " + WithArticle(b.ToString()));
         e.type = Vector(kLen);
         return true;
       }
       return mismatch();
     }
     if (op == "/") {
-      auto num = [](const Type& t) { return t.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : t; };
+      auto num = [](const Type& t) {
+        return t.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : t;
+      };
       Type ta = num(a), tb = num(b);
-      if ((ta.kind == ValueKind::kScalar || ta.kind == ValueKind::kVec3) && tb.kind == ValueKind::kScalar) {
+      if ((ta.kind == ValueKind::kScalar || ta.kind == ValueKind::kVec3) &&
+          tb.kind == ValueKind::kScalar) {
         e.type = Type{ta.kind, ta.dim / tb.dim, ta.poly && tb.poly};
         return true;
       }
@@ -369,7 +425,8 @@ class Checker {
     std::string why;
     if (const AxisOffset* off = FindAxisOffset(e.name)) {
       (void)off;
-      if (!Want(types, 2, &why) || !WantKind(types[0], ValueKind::kPose, nullptr, "a frame", &why) ||
+      if (!Want(types, 2, &why) ||
+          !WantKind(types[0], ValueKind::kPose, nullptr, "a frame", &why) ||
           !WantKind(types[1], ValueKind::kScalar, &kLen, "a distance", &why)) {
         return Fail(DiagCode::kExprBadCall, e, e.name + "(frame, distance) " + why);
       }
@@ -379,13 +436,16 @@ class Checker {
     const Builtin* b = FindBuiltin(e.name);
     if (!b) {
       std::string guess = ClosestMatch(e.name, BuiltinFunctionNames());
-      return Fail(DiagCode::kExprBadCall, e, "unknown function " + Quote(e.name) + (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
+      return Fail(DiagCode::kExprBadCall, e,
+                  "unknown function " + Quote(e.name) +
+                      (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
     }
     std::optional<Type> t = b->type(types, &why);
     if (!t) {
-      DiagCode code = why.find("expects") != std::string::npos && why.find(" of ") != std::string::npos
-                          ? DiagCode::kExprUnitMismatch
-                          : DiagCode::kExprBadCall;
+      DiagCode code =
+          why.find("expects") != std::string::npos && why.find(" of ") != std::string::npos
+              ? DiagCode::kExprUnitMismatch
+              : DiagCode::kExprBadCall;
       return Fail(code, e, std::string(b->signature) + ": " + e.name + " " + why);
     }
     e.type = *t;
@@ -411,12 +471,14 @@ class Checker {
     for (auto& a : e.args) {
       Type t = a->type.kind == ValueKind::kInt ? Type{ValueKind::kScalar, {}, true} : a->type;
       if (t.kind != ValueKind::kScalar) {
-        return Fail(DiagCode::kExprTypeMismatch, *a, "vector elements must be numbers, not " + WithArticle(t.ToString()));
+        return Fail(DiagCode::kExprTypeMismatch, *a,
+                    "vector elements must be numbers, not " + WithArticle(t.ToString()));
       }
       Dimension nd;
       bool np;
       if (!Unify(Type{ValueKind::kScalar, d, poly}, t, &nd, &np)) {
-        return Fail(DiagCode::kExprUnitMismatch, *a, "vector elements mix " + DimensionName(d) + " and " + DimensionName(t.dim));
+        return Fail(DiagCode::kExprUnitMismatch, *a,
+                    "vector elements mix " + DimensionName(d) + " and " + DimensionName(t.dim));
       }
       d = nd;
       poly = np;
@@ -440,13 +502,15 @@ class Evaluator {
 
   std::optional<Value> Eval(const Expr& e) {
     switch (e.kind) {
-      case Expr::Kind::kLiteral: return e.value;
+      case Expr::Kind::kLiteral:
+        return e.value;
       case Expr::Kind::kVariable: {
         const Symbol* s = lookup_(e.name);
         if (!s || !s->value) return std::nullopt;
         return s->value;
       }
-      default: break;
+      default:
+        break;
     }
     std::vector<Value> args;
     for (const auto& a : e.args) {
@@ -455,11 +519,16 @@ class Evaluator {
       args.push_back(std::move(*v));
     }
     switch (e.kind) {
-      case Expr::Kind::kUnary: return Unary(e, args[0]);
-      case Expr::Kind::kBinary: return Binary(e, args[0], args[1]);
-      case Expr::Kind::kCall: return Call(e, args);
-      case Expr::Kind::kVector: return VectorValue(e, args);
-      default: return std::nullopt;
+      case Expr::Kind::kUnary:
+        return Unary(e, args[0]);
+      case Expr::Kind::kBinary:
+        return Binary(e, args[0], args[1]);
+      case Expr::Kind::kCall:
+        return Call(e, args);
+      case Expr::Kind::kVector:
+        return VectorValue(e, args);
+      default:
+        return std::nullopt;
     }
   }
 
@@ -478,18 +547,25 @@ class Evaluator {
   std::optional<Value> Unary(const Expr& e, const Value& a) {
     if (e.name == "!") return Value::Bool(!Truthy(a));
     Value r = a;
-    if (a.type.kind == ValueKind::kInt) r.i = -a.i;
-    else if (a.type.kind == ValueKind::kVec3) r.v = -a.v;
-    else r.s = -a.s;
+    if (a.type.kind == ValueKind::kInt)
+      r.i = -a.i;
+    else if (a.type.kind == ValueKind::kVec3)
+      r.v = -a.v;
+    else
+      r.s = -a.s;
     return r;
   }
 
   static bool Truthy(const Value& v) {
     switch (v.type.kind) {
-      case ValueKind::kBool: return v.b;
-      case ValueKind::kInt: return v.i != 0;
-      case ValueKind::kScalar: return v.s != 0;
-      default: return true;
+      case ValueKind::kBool:
+        return v.b;
+      case ValueKind::kInt:
+        return v.i != 0;
+      case ValueKind::kScalar:
+        return v.s != 0;
+      default:
+        return true;
     }
   }
 
@@ -524,22 +600,30 @@ class Evaluator {
     }
     if (op == "+" || op == "-") {
       double sign = op == "+" ? 1 : -1;
-      if (t.kind == ValueKind::kScalar) return Value::Scalar(Num(a, t.dim) + sign * Num(b, t.dim), t.dim, t.poly);
+      if (t.kind == ValueKind::kScalar)
+        return Value::Scalar(Num(a, t.dim) + sign * Num(b, t.dim), t.dim, t.poly);
       if (t.kind == ValueKind::kVec3) {
-        return Value::Vector(CoerceVec(a.v, a.type.poly, t.dim, dialect_) + sign * CoerceVec(b.v, b.type.poly, t.dim, dialect_), t.dim, t.poly);
+        return Value::Vector(CoerceVec(a.v, a.type.poly, t.dim, dialect_) +
+                                 sign * CoerceVec(b.v, b.type.poly, t.dim, dialect_),
+                             t.dim, t.poly);
       }
       // Teaching dialect: frames add component-wise in [x, y, z, R, P, Y].
       Vec3 pa = a.pose.position, pb = b.pose.position;
-      Vec3 ra = RpyFromRot(a.pose.rotation.toRotationMatrix()), rb = RpyFromRot(b.pose.rotation.toRotationMatrix());
+      Vec3 ra = RpyFromRot(a.pose.rotation.toRotationMatrix()),
+           rb = RpyFromRot(b.pose.rotation.toRotationMatrix());
       return PoseValue(pa + sign * pb, RotFromRpy(ra + sign * rb));
     }
     if (op == "*") {
-      if (t.kind == ValueKind::kScalar) return Value::Scalar(Num(a, a.type.dim) * Num(b, b.type.dim), t.dim, t.poly);
-      if (a.type.kind == ValueKind::kRotation && b.type.kind == ValueKind::kVec3) return Value::Vector(a.r * b.v, b.type.dim, b.type.poly);
+      if (t.kind == ValueKind::kScalar)
+        return Value::Scalar(Num(a, a.type.dim) * Num(b, b.type.dim), t.dim, t.poly);
+      if (a.type.kind == ValueKind::kRotation && b.type.kind == ValueKind::kVec3)
+        return Value::Vector(a.r * b.v, b.type.dim, b.type.poly);
       if (a.type.kind == ValueKind::kRotation) return Value::Rotation(a.r * b.r);
-      if (a.type.kind == ValueKind::kPose && b.type.kind == ValueKind::kPose) return Value::MakePose(a.pose * b.pose);
+      if (a.type.kind == ValueKind::kPose && b.type.kind == ValueKind::kPose)
+        return Value::MakePose(a.pose * b.pose);
       if (a.type.kind == ValueKind::kPose) return Value::Vector(a.pose.Apply(b.v), kLen);
-      if (a.type.kind == ValueKind::kVec3) return Value::Vector(a.v * Num(b, b.type.dim), t.dim, t.poly);
+      if (a.type.kind == ValueKind::kVec3)
+        return Value::Vector(a.v * Num(b, b.type.dim), t.dim, t.poly);
       return Value::Vector(b.v * Num(a, a.type.dim), t.dim, t.poly);
     }
     if (op == "/") {
@@ -592,7 +676,8 @@ std::optional<Value> EvalExpr(const Expr& expr, const SymbolLookup& lookup, Dial
   return ev.Eval(expr);
 }
 
-std::optional<Value> FoldExpr(std::unique_ptr<Expr>& expr, const SymbolLookup& lookup, Dialect dialect) {
+std::optional<Value> FoldExpr(std::unique_ptr<Expr>& expr, const SymbolLookup& lookup,
+                              Dialect dialect) {
   std::optional<Value> v = EvalExpr(*expr, lookup, dialect);
   if (v) {
     if (expr->kind != Expr::Kind::kLiteral) {
@@ -627,18 +712,22 @@ bool CoerceValue(const Value& in, const Type& target, Dialect dialect, Value* ou
   Value v = in;
   switch (target.kind) {
     case ValueKind::kScalar:
-      v = Value::Scalar(in.type.kind == ValueKind::kInt ? static_cast<double>(in.i)
-                                                        : CoerceScalar(in.s, in.type.poly, target.dim, dialect),
+      v = Value::Scalar(in.type.kind == ValueKind::kInt
+                            ? static_cast<double>(in.i)
+                            : CoerceScalar(in.s, in.type.poly, target.dim, dialect),
                         target.dim);
       break;
-    case ValueKind::kVec3: v = Value::Vector(CoerceVec(in.v, in.type.poly, target.dim, dialect), target.dim); break;
+    case ValueKind::kVec3:
+      v = Value::Vector(CoerceVec(in.v, in.type.poly, target.dim, dialect), target.dim);
+      break;
     case ValueKind::kInt:
       if (in.type.kind == ValueKind::kScalar) v = Value::Int(static_cast<long>(std::llround(in.s)));
       break;
     case ValueKind::kBool:
       if (in.type.kind != ValueKind::kBool) v = Value::Bool(in.AsNumber().value_or(0) != 0);
       break;
-    default: break;
+    default:
+      break;
   }
   *out = v;
   return true;

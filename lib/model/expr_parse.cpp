@@ -18,11 +18,14 @@ struct Token {
   Value number;  // kNumber, with its unit applied
 };
 
-SourceLoc At(const ExprText& src, size_t offset, size_t length) { return ExprLoc(src, offset, length); }
+SourceLoc At(const ExprText& src, size_t offset, size_t length) {
+  return ExprLoc(src, offset, length);
+}
 
 class Parser {
  public:
-  Parser(const ExprText& src, DiagnosticEngine& diags) : src_(src), text_(src.text), diags_(diags) {}
+  Parser(const ExprText& src, DiagnosticEngine& diags)
+      : src_(src), text_(src.text), diags_(diags) {}
 
   std::unique_ptr<Expr> Parse() {
     if (!Next()) return nullptr;
@@ -48,17 +51,26 @@ class Parser {
 
   static std::string Describe(const Token& t) {
     switch (t.kind) {
-      case Token::kEnd: return "end of expression";
-      case Token::kNumber: return "number " + Quote(t.text);
-      case Token::kName: return "name " + Quote(t.text);
-      case Token::kString: return "string";
-      case Token::kOp: return Quote(t.text);
+      case Token::kEnd:
+        return "end of expression";
+      case Token::kNumber:
+        return "number " + Quote(t.text);
+      case Token::kName:
+        return "name " + Quote(t.text);
+      case Token::kString:
+        return "string";
+      case Token::kOp:
+        return Quote(t.text);
     }
     return "token";
   }
 
-  static bool NameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
-  static bool NameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+  static bool NameStart(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  }
+  static bool NameChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+  }
 
   bool Next() {
     size_t i = pos_;
@@ -70,7 +82,9 @@ class Parser {
       return true;
     }
     char c = text_[i];
-    if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < text_.size() && std::isdigit(static_cast<unsigned char>(text_[i + 1])))) {
+    if (std::isdigit(static_cast<unsigned char>(c)) ||
+        (c == '.' && i + 1 < text_.size() &&
+         std::isdigit(static_cast<unsigned char>(text_[i + 1])))) {
       return LexNumber(i);
     }
     if (NameStart(c)) {
@@ -99,8 +113,8 @@ class Parser {
       pos_ = j + 1;
       return true;
     }
-    static const char* kOps[] = {"&&", "||", "==", "!=", "<=", ">=", "<", ">", "+", "-",
-                                 "*", "/", "!", "(", ")", "[", "]", ","};
+    static const char* kOps[] = {"&&", "||", "==", "!=", "<=", ">=", "<", ">", "+",
+                                 "-",  "*",  "/",  "!",  "(",  ")",  "[", "]", ","};
     for (const char* op : kOps) {
       size_t n = std::char_traits<char>::length(op);
       if (text_.compare(i, n, op) == 0) {
@@ -120,7 +134,9 @@ class Parser {
   // parses as a unit; `2 m` is 2 metres, `2 * m` multiplies by the variable m.
   bool LexNumber(size_t i) {
     size_t j = i;
-    while (j < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[j])) || text_[j] == '.')) ++j;
+    while (j < text_.size() &&
+           (std::isdigit(static_cast<unsigned char>(text_[j])) || text_[j] == '.'))
+      ++j;
     if (j < text_.size() && (text_[j] == 'e' || text_[j] == 'E')) {
       size_t k = j + 1;
       if (k < text_.size() && (text_[k] == '+' || text_[k] == '-')) ++k;
@@ -141,9 +157,10 @@ class Parser {
     while (u < text_.size() && text_[u] == ' ') ++u;
     if (u < text_.size() && std::isalpha(static_cast<unsigned char>(text_[u]))) {
       size_t v = u;
-      while (v < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[v])) || text_[v] == '*' ||
-                                  text_[v] == '/' || text_[v] == '^' || text_[v] == '-' ||
-                                  static_cast<unsigned char>(text_[v]) >= 0x80)) {
+      while (v < text_.size() &&
+             (std::isalnum(static_cast<unsigned char>(text_[v])) || text_[v] == '*' ||
+              text_[v] == '/' || text_[v] == '^' || text_[v] == '-' ||
+              static_cast<unsigned char>(text_[v]) >= 0x80)) {
         ++v;
       }
       // Trailing operators belong to the expression, not the unit ("2 m*x" is not a unit).
@@ -164,8 +181,9 @@ class Parser {
       } else if (end == j) {
         size_t w = u;
         while (w < text_.size() && NameChar(text_[w])) ++w;
-        Error(u, w - u, "unknown unit " + Quote(text_.substr(u, w - u)) +
-                            " (write '*' to multiply by a parameter)");
+        Error(u, w - u,
+              "unknown unit " + Quote(text_.substr(u, w - u)) +
+                  " (write '*' to multiply by a parameter)");
         return false;
       }
     }
@@ -220,7 +238,9 @@ class Parser {
   std::unique_ptr<Expr> ParseOr(int d) { return Binary(d, &Parser::ParseAnd, {"||"}); }
   std::unique_ptr<Expr> ParseAnd(int d) { return Binary(d, &Parser::ParseEq, {"&&"}); }
   std::unique_ptr<Expr> ParseEq(int d) { return Binary(d, &Parser::ParseRel, {"==", "!="}); }
-  std::unique_ptr<Expr> ParseRel(int d) { return Binary(d, &Parser::ParseAdd, {"<=", ">=", "<", ">"}); }
+  std::unique_ptr<Expr> ParseRel(int d) {
+    return Binary(d, &Parser::ParseAdd, {"<=", ">=", "<", ">"});
+  }
   std::unique_ptr<Expr> ParseAdd(int d) { return Binary(d, &Parser::ParseMul, {"+", "-"}); }
   std::unique_ptr<Expr> ParseMul(int d) { return Binary(d, &Parser::ParseUnary, {"*", "/"}); }
 
@@ -291,8 +311,9 @@ class Parser {
           if (!ParseList(depth, "]", &e->args)) return nullptr;
           e->length = End() - t.offset;
           if (e->args.size() != 3 && e->args.size() != 6) {
-            Error(t.offset, e->length, "a vector has 3 elements [x, y, z] (or 6, a frame [x, y, z, R, P, Y]), not " +
-                                           std::to_string(e->args.size()));
+            Error(t.offset, e->length,
+                  "a vector has 3 elements [x, y, z] (or 6, a frame [x, y, z, R, P, Y]), not " +
+                      std::to_string(e->args.size()));
             return nullptr;
           }
           return e;
@@ -316,7 +337,8 @@ class Parser {
         continue;
       }
       if (Is(close)) return Advance();
-      Error(tok_.offset, tok_.length, std::string("expected ',' or '") + close + "' but found " + Describe(tok_));
+      Error(tok_.offset, tok_.length,
+            std::string("expected ',' or '") + close + "' but found " + Describe(tok_));
       return false;
     }
   }
@@ -374,8 +396,10 @@ int Precedence(const std::string& op) {
 
 std::string Expr::ToString() const {
   switch (kind) {
-    case Kind::kLiteral: return value.ToString();
-    case Kind::kVariable: return name;
+    case Kind::kLiteral:
+      return value.ToString();
+    case Kind::kVariable:
+      return name;
     case Kind::kUnary: {
       std::string a = args[0]->ToString();
       if (args[0]->kind == Kind::kBinary) a = "(" + a + ")";

@@ -109,8 +109,12 @@ const T* ByName(const std::vector<T>& v, std::string_view n) {
 }
 }  // namespace
 
-const AtomicSkill* Project::FindAtomicSkill(std::string_view n) const { return ByName(atomic_skills, n); }
-const ControllerProfile* Project::FindProfile(std::string_view n) const { return ByName(profiles, n); }
+const AtomicSkill* Project::FindAtomicSkill(std::string_view n) const {
+  return ByName(atomic_skills, n);
+}
+const ControllerProfile* Project::FindProfile(std::string_view n) const {
+  return ByName(profiles, n);
+}
 const Skill* Project::FindSkill(std::string_view n) const { return ByName(skills, n); }
 const ModelMaster* Project::FindMaster(std::string_view n) const { return ByName(masters, n); }
 const Table* Project::FindTable(std::string_view n) const { return ByName(tables, n); }

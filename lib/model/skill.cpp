@@ -9,9 +9,12 @@ namespace tcc::model {
 
 std::string_view ParamSetName(ParamSet s) {
   switch (s) {
-    case ParamSet::kPrimary: return "primary";
-    case ParamSet::kSecondary: return "secondary";
-    case ParamSet::kInternal: return "internal";
+    case ParamSet::kPrimary:
+      return "primary";
+    case ParamSet::kSecondary:
+      return "secondary";
+    case ParamSet::kInternal:
+      return "internal";
   }
   return "secondary";
 }
@@ -25,7 +28,9 @@ const T* FindByName(const std::vector<T>& v, std::string_view n) {
 }  // namespace
 
 const ParamDecl* AtomicSkill::FindParam(std::string_view n) const { return FindByName(params, n); }
-const CommandSignature* ControllerProfile::FindCommand(std::string_view n) const { return FindByName(commands, n); }
+const CommandSignature* ControllerProfile::FindCommand(std::string_view n) const {
+  return FindByName(commands, n);
+}
 bool ControllerProfile::Implements(std::string_view atomic) const {
   return std::find(implements.begin(), implements.end(), atomic) != implements.end();
 }

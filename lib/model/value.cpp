@@ -8,26 +8,41 @@ namespace tcc::model {
 
 std::string_view ValueKindName(ValueKind k) {
   switch (k) {
-    case ValueKind::kBool: return "bool";
-    case ValueKind::kInt: return "int";
-    case ValueKind::kScalar: return "scalar";
-    case ValueKind::kVec3: return "vec3";
-    case ValueKind::kRotation: return "rotation";
-    case ValueKind::kPose: return "pose";
-    case ValueKind::kString: return "string";
+    case ValueKind::kBool:
+      return "bool";
+    case ValueKind::kInt:
+      return "int";
+    case ValueKind::kScalar:
+      return "scalar";
+    case ValueKind::kVec3:
+      return "vec3";
+    case ValueKind::kRotation:
+      return "rotation";
+    case ValueKind::kPose:
+      return "pose";
+    case ValueKind::kString:
+      return "string";
   }
   return "scalar";
 }
 
 bool ParseValueKind(std::string_view s, ValueKind* k) {
-  if (s == "bool") *k = ValueKind::kBool;
-  else if (s == "int") *k = ValueKind::kInt;
-  else if (s == "scalar" || s == "double") *k = ValueKind::kScalar;
-  else if (s == "vec3") *k = ValueKind::kVec3;
-  else if (s == "rotation") *k = ValueKind::kRotation;
-  else if (s == "pose" || s == "frame") *k = ValueKind::kPose;
-  else if (s == "string") *k = ValueKind::kString;
-  else return false;
+  if (s == "bool")
+    *k = ValueKind::kBool;
+  else if (s == "int")
+    *k = ValueKind::kInt;
+  else if (s == "scalar" || s == "double")
+    *k = ValueKind::kScalar;
+  else if (s == "vec3")
+    *k = ValueKind::kVec3;
+  else if (s == "rotation")
+    *k = ValueKind::kRotation;
+  else if (s == "pose" || s == "frame")
+    *k = ValueKind::kPose;
+  else if (s == "string")
+    *k = ValueKind::kString;
+  else
+    return false;
   return true;
 }
 
@@ -39,14 +54,17 @@ std::string Type::ToString() const {
     case ValueKind::kVec3:
       if (poly || dim.dimensionless()) return "vec3";
       return "vec3 of " + DimensionName(dim);
-    default: return std::string(ValueKindName(kind));
+    default:
+      return std::string(ValueKindName(kind));
   }
 }
 
 bool Type::Accepts(const Type& from) const {
   if (kind == ValueKind::kScalar && from.kind == ValueKind::kInt) return dim.dimensionless();
-  if (kind == ValueKind::kInt && from.kind == ValueKind::kScalar) return from.poly || from.dim.dimensionless();
-  if (kind == ValueKind::kBool && (from.kind == ValueKind::kInt || from.kind == ValueKind::kScalar)) {
+  if (kind == ValueKind::kInt && from.kind == ValueKind::kScalar)
+    return from.poly || from.dim.dimensionless();
+  if (kind == ValueKind::kBool &&
+      (from.kind == ValueKind::kInt || from.kind == ValueKind::kScalar)) {
     return from.poly || from.dim.dimensionless();  // teachingPlugin conditions: 0 is false
   }
   if (kind != from.kind) return false;
@@ -125,11 +143,16 @@ Vec3 Clean(Vec3 v) {
 
 std::string Value::ToString() const {
   switch (type.kind) {
-    case ValueKind::kBool: return b ? "true" : "false";
-    case ValueKind::kInt: return std::to_string(i);
-    case ValueKind::kScalar: return FormatDouble(std::abs(s) < 1e-15 ? 0 : s);
-    case ValueKind::kVec3: return Vec(Clean(v));
-    case ValueKind::kRotation: return "rotFromRpy(" + Vec(Clean(Rpy(r))) + ")";
+    case ValueKind::kBool:
+      return b ? "true" : "false";
+    case ValueKind::kInt:
+      return std::to_string(i);
+    case ValueKind::kScalar:
+      return FormatDouble(std::abs(s) < 1e-15 ? 0 : s);
+    case ValueKind::kVec3:
+      return Vec(Clean(v));
+    case ValueKind::kRotation:
+      return "rotFromRpy(" + Vec(Clean(Rpy(r))) + ")";
     case ValueKind::kPose:
       return "pose(" + Vec(Clean(pose.position)) + ", " +
              Vec(Clean(Rpy(pose.rotation.toRotationMatrix()))) + ")";
@@ -147,10 +170,14 @@ std::string Value::ToString() const {
 
 std::optional<double> Value::AsNumber() const {
   switch (type.kind) {
-    case ValueKind::kBool: return b ? 1.0 : 0.0;
-    case ValueKind::kInt: return static_cast<double>(i);
-    case ValueKind::kScalar: return s;
-    default: return std::nullopt;
+    case ValueKind::kBool:
+      return b ? 1.0 : 0.0;
+    case ValueKind::kInt:
+      return static_cast<double>(i);
+    case ValueKind::kScalar:
+      return s;
+    default:
+      return std::nullopt;
   }
 }
 

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <set>
 
-#include "bundle_read.h"
-#include "scope.h"
 #include "tcc/runtime/bundle_reader.h"
 #include "tcc/runtime/skills.h"
 #include "tcc/support/strings.h"
+
+#include "bundle_read.h"
+#include "scope.h"
 
 namespace tcc::runtime {
 
@@ -53,11 +54,13 @@ class Checker {
     }
   }
 
-  void UnknownName(DiagCode code, const SourceLoc& at, const std::string& what, const std::string& name,
-                   const std::vector<std::string>& candidates, const std::string& where = "") {
+  void UnknownName(DiagCode code, const SourceLoc& at, const std::string& what,
+                   const std::string& name, const std::vector<std::string>& candidates,
+                   const std::string& where = "") {
     std::string guess = ClosestMatch(name, candidates);
-    r_.Report(code, at, "unknown " + what + " " + Quote(name) + (where.empty() ? "" : " in " + where) +
-                            (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+    r_.Report(code, at,
+              "unknown " + what + " " + Quote(name) + (where.empty() ? "" : " in " + where) +
+                  (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
   }
 
   template <typename T>
@@ -95,9 +98,11 @@ class Checker {
     Unique(w.nodes, "workflow node");
     std::vector<std::string> names = Names(w.nodes);
     auto ref = [&](const std::string& to, const SourceLoc& at, const char* what) {
-      if (!to.empty() && !w.FindNode(to)) UnknownName(DiagCode::kBundleUnknownState, at, "workflow node", to, names, what);
+      if (!to.empty() && !w.FindNode(to))
+        UnknownName(DiagCode::kBundleUnknownState, at, "workflow node", to, names, what);
     };
-    if (!w.initial.empty() && !w.FindNode(w.initial)) UnknownName(DiagCode::kBundleUnknownState, w.loc, "initial workflow node", w.initial, names);
+    if (!w.initial.empty() && !w.FindNode(w.initial))
+      UnknownName(DiagCode::kBundleUnknownState, w.loc, "initial workflow node", w.initial, names);
     for (WorkflowNode& n : w.nodes) {
       ref(n.next, n.loc, "'next'");
       ref(n.then, n.loc, "'then'");
@@ -106,21 +111,24 @@ class Checker {
       switch (n.kind) {
         case WorkflowNode::Kind::kTask:
           if (n.task.empty()) {
-            r_.Report(DiagCode::kBundleMissingField, n.loc, "task node " + Quote(n.name) + " has no 'task'");
+            r_.Report(DiagCode::kBundleMissingField, n.loc,
+                      "task node " + Quote(n.name) + " has no 'task'");
           } else if (!b_.FindTask(n.task)) {
             UnknownName(DiagCode::kBundleUnknownReference, n.loc, "task", n.task, Names(b_.tasks));
           }
           break;
         case WorkflowNode::Kind::kDecision:
           if (n.condition.expr_text.empty() || n.then.empty() || n.otherwise.empty()) {
-            r_.Report(DiagCode::kBundleMissingField, n.loc, "decision node " + Quote(n.name) + " needs 'condition', 'then' and 'else'");
+            r_.Report(DiagCode::kBundleMissingField, n.loc,
+                      "decision node " + Quote(n.name) + " needs 'condition', 'then' and 'else'");
           }
           CheckExpr(n.condition, scope);
           break;
         case WorkflowNode::Kind::kFinal:
           if (n.outcome.empty()) n.outcome = "success";
           break;
-        default: break;
+        default:
+          break;
       }
     }
   }
@@ -128,12 +136,15 @@ class Checker {
   void CheckTask(Task& t) {
     Unique(t.params, "parameter");
     std::vector<std::string> parts = Names(b_.parts);
-    if (!t.part.empty() && !b_.FindPart(t.part)) UnknownName(DiagCode::kBundleUnknownReference, t.loc, "part", t.part, parts);
-    if (!t.target.empty() && !b_.FindPart(t.target)) UnknownName(DiagCode::kBundleUnknownReference, t.loc, "part", t.target, parts);
+    if (!t.part.empty() && !b_.FindPart(t.part))
+      UnknownName(DiagCode::kBundleUnknownReference, t.loc, "part", t.part, parts);
+    if (!t.target.empty() && !b_.FindPart(t.target))
+      UnknownName(DiagCode::kBundleUnknownReference, t.loc, "part", t.target, parts);
     SymbolTable scope = ScopeTypes(b_, &t);
     for (Param& p : t.params) {
       if (!p.binding.empty() && !b_.FindFlow(p.binding)) {
-        UnknownName(DiagCode::kBundleUnknownReference, p.loc, "flow parameter", p.binding, Names(b_.flow));
+        UnknownName(DiagCode::kBundleUnknownReference, p.loc, "flow parameter", p.binding,
+                    Names(b_.flow));
       }
       CheckParamValue(p, scope, &t);
     }
@@ -167,18 +178,22 @@ class Checker {
   void CheckFsm(const Task& task, Fsm& f, const SymbolTable& scope) {
     Unique(f.states, "state");
     std::vector<std::string> names = Names(f.states);
-    if (!f.initial.empty() && !f.FindState(f.initial)) UnknownName(DiagCode::kBundleUnknownState, f.loc, "initial state", f.initial, names);
+    if (!f.initial.empty() && !f.FindState(f.initial))
+      UnknownName(DiagCode::kBundleUnknownState, f.loc, "initial state", f.initial, names);
     for (State& s : f.states) CheckState(task, f, s, scope);
     std::map<std::pair<std::string, std::string>, const Transition*> seen;
     for (Transition& t : f.transitions) {
       const State* from = f.FindState(t.from);
       const State* to = f.FindState(t.to);
-      if (!t.from.empty() && !from) UnknownName(DiagCode::kBundleUnknownState, t.loc, "state", t.from, names, "'from'");
-      if (!t.to.empty() && !to) UnknownName(DiagCode::kBundleUnknownState, t.loc, "state", t.to, names, "'to'");
+      if (!t.from.empty() && !from)
+        UnknownName(DiagCode::kBundleUnknownState, t.loc, "state", t.from, names, "'from'");
+      if (!t.to.empty() && !to)
+        UnknownName(DiagCode::kBundleUnknownState, t.loc, "state", t.to, names, "'to'");
       auto [it, inserted] = seen.emplace(std::make_pair(t.from, t.on), &t);
       if (!inserted) {
         Diagnostic& d = r_.Report(DiagCode::kBundleDuplicateTransition, t.loc,
-                                  "a second transition from " + Quote(t.from) + " on " + Quote(t.on) + "; which one runs is ambiguous");
+                                  "a second transition from " + Quote(t.from) + " on " +
+                                      Quote(t.on) + "; which one runs is ambiguous");
         d.notes.push_back({it->second->loc, "the first one"});
       }
       if (from) CheckOutcome(*from, t);
@@ -190,7 +205,8 @@ class Checker {
 
   void CheckOutcome(const State& from, const Transition& t) {
     if (from.kind == State::Kind::kFinal) {
-      r_.Report(DiagCode::kBundleInvalidValue, t.loc, "final state " + Quote(from.name) + " has no outcomes to leave it on");
+      r_.Report(DiagCode::kBundleInvalidValue, t.loc,
+                "final state " + Quote(from.name) + " has no outcomes to leave it on");
       return;
     }
     if (from.kind == State::Kind::kBlock || IsReserved(t.on)) return;
@@ -214,15 +230,18 @@ class Checker {
     if (from.kind == State::Kind::kSkill && !FindAtomicSkill(from.skill)) return;
     std::string guess = ClosestMatch(t.on, outcomes);
     r_.Report(DiagCode::kBundleUnknownOutcome, t.loc,
-              "state " + Quote(from.name) + " never ends on " + Quote(t.on) + "; its outcomes are " +
-                  Join(outcomes, ", ") + (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
+              "state " + Quote(from.name) + " never ends on " + Quote(t.on) +
+                  "; its outcomes are " + Join(outcomes, ", ") +
+                  (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
   }
 
   void CheckState(const Task& task, const Fsm& f, State& s, const SymbolTable& scope) {
     for (Monitor& m : s.monitors) {
       if (IsReserved(m.event)) {
         r_.Report(DiagCode::kBundleReservedOutcome, m.loc,
-                  "monitor event " + Quote(m.event) + " is a reserved outcome; every state has 'aborted' and 'preempted' already, name the event after what it observes");
+                  "monitor event " + Quote(m.event) +
+                      " is a reserved outcome; every state has 'aborted' and 'preempted' already, "
+                      "name the event after what it observes");
       }
       if (m.kind == Monitor::Kind::kCondition) CheckExpr(m.condition, scope);
     }
@@ -236,19 +255,22 @@ class Checker {
     if (s.kind != State::Kind::kSkill) return;
     const SkillInfo* info = FindAtomicSkill(s.skill);
     if (!info) {
-      UnknownName(DiagCode::kBundleUnknownSkill, s.loc, "atomic skill", s.skill, AtomicSkillNames());
+      UnknownName(DiagCode::kBundleUnknownSkill, s.loc, "atomic skill", s.skill,
+                  AtomicSkillNames());
       return;
     }
     if (!b_.implements.empty() &&
         std::find(b_.implements.begin(), b_.implements.end(), s.skill) == b_.implements.end()) {
       r_.Report(DiagCode::kBundleUnknownSkill, s.loc,
-                "controller profile " + Quote(b_.controller_profile) + " does not implement atomic skill " + Quote(s.skill));
+                "controller profile " + Quote(b_.controller_profile) +
+                    " does not implement atomic skill " + Quote(s.skill));
     }
     std::set<std::string> on_entry = ConfiguredOnEntry(f, s);
     for (const ConfigKey& k : info->config) {
       if (k.required && !s.config.count(k.name) && !on_entry.count(k.name)) {
         r_.Report(DiagCode::kBundleMissingConfig, s.loc,
-                  "state " + Quote(s.name) + " (" + s.skill + ") has no configuration value " + Quote(k.name) + " (" + k.summary + ")");
+                  "state " + Quote(s.name) + " (" + s.skill + ") has no configuration value " +
+                      Quote(k.name) + " (" + k.summary + ")");
       }
     }
     CheckConfig(task, s, s.config, scope, true);
@@ -257,11 +279,13 @@ class Checker {
     for (const Monitor& m : s.monitors) has_timeout |= m.kind == Monitor::Kind::kTimeout;
     if (force && !has_timeout) {
       r_.Report(DiagCode::kBundleStateNeverEnds, s.loc,
-                "state " + Quote(s.name) + " (" + s.skill + ") has no timeout; if it jams nothing ends it but --max-time");
+                "state " + Quote(s.name) + " (" + s.skill +
+                    ") has no timeout; if it jams nothing ends it but --max-time");
     }
   }
 
-  void CheckConfig(const Task& task, const State& s, Config& config, const SymbolTable& scope, bool own) {
+  void CheckConfig(const Task& task, const State& s, Config& config, const SymbolTable& scope,
+                   bool own) {
     const SkillInfo* info = FindAtomicSkill(s.skill);
     if (s.kind != State::Kind::kSkill || !info) return;
     std::vector<std::string> keys;
@@ -271,8 +295,8 @@ class Checker {
       if (!k) {
         std::string guess = ClosestMatch(key, keys);
         r_.Report(DiagCode::kBundleUnknownKey, v.loc,
-                  std::string(own ? "" : "configure: ") + s.skill + " has no configuration value " + Quote(key) +
-                      (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
+                  std::string(own ? "" : "configure: ") + s.skill + " has no configuration value " +
+                      Quote(key) + (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
         continue;
       }
       if (v.is_expr()) {
@@ -282,7 +306,8 @@ class Checker {
       }
       if (!ConstantFits(*v.constant, k->type)) {
         r_.Report(DiagCode::kBundleInvalidValue, v.loc,
-                  Quote(key) + " must be " + WithArticle(k->type.ToString()) + ", not " + WithArticle(v.constant->type.ToString()));
+                  Quote(key) + " must be " + WithArticle(k->type.ToString()) + ", not " +
+                      WithArticle(v.constant->type.ToString()));
         continue;
       }
       CheckConstant(task, s, key, v);
@@ -292,11 +317,13 @@ class Checker {
   void CheckConstant(const Task& task, const State& s, const std::string& key, const BValue& v) {
     const std::string& str = v.constant->str;
     if (s.skill == "gripper" && key == "action" && str != "open" && str != "close") {
-      r_.Report(DiagCode::kBundleInvalidValue, v.loc, "gripper action must be open or close, not " + Quote(str));
+      r_.Report(DiagCode::kBundleInvalidValue, v.loc,
+                "gripper action must be open or close, not " + Quote(str));
     } else if (s.skill == "recognize" && key == "part" && !b_.FindPart(str)) {
       UnknownName(DiagCode::kBundleUnknownReference, v.loc, "part", str, Names(b_.parts));
     } else if (s.skill == "recognize" && key == "result" && !task.FindParam(str)) {
-      UnknownName(DiagCode::kBundleUnknownReference, v.loc, "task parameter", str, Names(task.params));
+      UnknownName(DiagCode::kBundleUnknownReference, v.loc, "task parameter", str,
+                  Names(task.params));
     } else if (s.skill == "tool_change" && key == "tool" && !b_.FindTool(str)) {
       UnknownName(DiagCode::kBundleUnknownReference, v.loc, "tool", str, Names(b_.tools));
     }
@@ -307,14 +334,16 @@ class Checker {
       if (c.call == "gripper") {
         auto a = c.args.find("action");
         if (a == c.args.end() || (a->second.text != "open" && a->second.text != "close")) {
-          r_.Report(DiagCode::kBundleInvalidValue, c.loc, "a gripper call needs args.action open or close");
+          r_.Report(DiagCode::kBundleInvalidValue, c.loc,
+                    "a gripper call needs args.action open or close");
         }
       } else if (c.call == "tool") {
         auto a = c.args.find("tool");
         if (a == c.args.end()) {
           r_.Report(DiagCode::kBundleMissingField, c.loc, "a tool call needs args.tool");
         } else if (!b_.FindTool(a->second.text)) {
-          UnknownName(DiagCode::kBundleUnknownReference, c.loc, "tool", a->second.text, Names(b_.tools));
+          UnknownName(DiagCode::kBundleUnknownReference, c.loc, "tool", a->second.text,
+                      Names(b_.tools));
         }
       }
     }
@@ -333,7 +362,8 @@ class Checker {
     }
     for (const State& s : f.states) {
       if (!seen.count(s.name)) {
-        r_.Report(DiagCode::kBundleUnreachableState, s.loc, "no transition leads to state " + Quote(s.name) + " from " + Quote(f.initial));
+        r_.Report(DiagCode::kBundleUnreachableState, s.loc,
+                  "no transition leads to state " + Quote(s.name) + " from " + Quote(f.initial));
       }
     }
   }

@@ -26,7 +26,9 @@ const Transition* Fsm::FindTransition(std::string_view from, std::string_view on
   return nullptr;
 }
 const Param* Task::FindParam(std::string_view name) const { return FindByName(params, name); }
-const WorkflowNode* Workflow::FindNode(std::string_view name) const { return FindByName(nodes, name); }
+const WorkflowNode* Workflow::FindNode(std::string_view name) const {
+  return FindByName(nodes, name);
+}
 const Part* Bundle::FindPart(std::string_view name) const { return FindByName(parts, name); }
 const Task* Bundle::FindTask(std::string_view name) const { return FindByName(tasks, name); }
 const Tool* Bundle::FindTool(std::string_view name) const { return FindByName(tools, name); }
@@ -34,24 +36,36 @@ const Param* Bundle::FindFlow(std::string_view name) const { return FindByName(f
 
 std::string_view MonitorKindName(Monitor::Kind kind) {
   switch (kind) {
-    case Monitor::Kind::kReached: return "reached";
-    case Monitor::Kind::kForceAbove: return "force_above";
-    case Monitor::Kind::kTorqueAbove: return "torque_above";
-    case Monitor::Kind::kDepthReached: return "depth_reached";
-    case Monitor::Kind::kTimeout: return "timeout";
-    case Monitor::Kind::kCollision: return "collision";
-    case Monitor::Kind::kGripper: return "gripper";
-    case Monitor::Kind::kCondition: return "condition";
+    case Monitor::Kind::kReached:
+      return "reached";
+    case Monitor::Kind::kForceAbove:
+      return "force_above";
+    case Monitor::Kind::kTorqueAbove:
+      return "torque_above";
+    case Monitor::Kind::kDepthReached:
+      return "depth_reached";
+    case Monitor::Kind::kTimeout:
+      return "timeout";
+    case Monitor::Kind::kCollision:
+      return "collision";
+    case Monitor::Kind::kGripper:
+      return "gripper";
+    case Monitor::Kind::kCondition:
+      return "condition";
   }
   return "?";
 }
 
 std::string_view StateKindName(State::Kind kind) {
   switch (kind) {
-    case State::Kind::kSkill: return "skill";
-    case State::Kind::kDialog: return "dialog";
-    case State::Kind::kFinal: return "final";
-    case State::Kind::kBlock: return "block";
+    case State::Kind::kSkill:
+      return "skill";
+    case State::Kind::kDialog:
+      return "dialog";
+    case State::Kind::kFinal:
+      return "final";
+    case State::Kind::kBlock:
+      return "block";
   }
   return "?";
 }
@@ -70,7 +84,8 @@ void BundleReader::Top(const Node& root, Bundle* b) {
     return;
   }
   if (!version->is_scalar() || version->quoted || !model::ScalarToDouble(*version, &v) || v != 1) {
-    std::string shown = version->is_scalar() ? Quote(version->scalar) : WithArticle(version->KindName());
+    std::string shown =
+        version->is_scalar() ? Quote(version->scalar) : WithArticle(version->KindName());
     r_.Report(DiagCode::kBundleVersion, *version,
               "bundle format version " + shown + " is not supported; tcc-run reads version 1");
     return;
@@ -193,7 +208,8 @@ bool BundleReader::TypeOf(const Node& type_node, const Node* unit_node, model::T
   model::ValueKind kind;
   if (!model::ParseValueKind(name, &kind)) {
     r_.Report(r_.style().invalid, type_node,
-              "unknown value type " + Quote(name) + "; one of scalar, vec3, pose, rotation, int, bool, string");
+              "unknown value type " + Quote(name) +
+                  "; one of scalar, vec3, pose, rotation, int, bool, string");
     return false;
   }
   model::Type t{kind, {}, false};
@@ -206,11 +222,13 @@ bool BundleReader::TypeOf(const Node& type_node, const Node* unit_node, model::T
       r_.Report(r_.style().invalid, *unit_node, "unknown unit " + Quote(unit));
       return false;
     }
-    if (std::abs(scale - 1) > 1e-12 && kind != model::ValueKind::kScalar && kind != model::ValueKind::kVec3) {
+    if (std::abs(scale - 1) > 1e-12 && kind != model::ValueKind::kScalar &&
+        kind != model::ValueKind::kVec3) {
       r_.Report(r_.style().invalid, *unit_node, "a " + name + " has no unit");
     } else if (std::abs(scale - 1) > 1e-12) {
       r_.Report(r_.style().invalid, *unit_node,
-                "bundle values are SI; write " + Quote(model::SiUnitSymbol(t.dim)) + ", not " + Quote(unit));
+                "bundle values are SI; write " + Quote(model::SiUnitSymbol(t.dim)) + ", not " +
+                    Quote(unit));
       return false;
     }
   }
@@ -355,8 +373,10 @@ bool BundleReader::Param(const Node& n, runtime::Param* p) const {
   good &= type && TypeOf(*type, o.Get("unit"), &p->type);
   if (const Node* v = o.Get("unit")) r_.String(*v, &p->unit);
   if (const Node* v = o.Get("set")) {
-    if (r_.String(*v, &p->set) && p->set != "primary" && p->set != "secondary" && p->set != "internal") {
-      r_.Report(r_.style().invalid, *v, "unknown parameter set " + Quote(p->set) + "; one of primary, secondary, internal");
+    if (r_.String(*v, &p->set) && p->set != "primary" && p->set != "secondary" &&
+        p->set != "internal") {
+      r_.Report(r_.style().invalid, *v,
+                "unknown parameter set " + Quote(p->set) + "; one of primary, secondary, internal");
     }
   }
   if (const Node* v = o.Get("source")) r_.String(*v, &p->source);
@@ -396,15 +416,18 @@ void BundleReader::Workflow(const Node& n, runtime::Workflow* w) const {
 }
 
 void BundleReader::WorkflowNode(const Node& n, runtime::WorkflowNode* w) const {
-  ObjReader o(r_, n, {"name", "kind", "task", "condition", "outcome", "next", "then", "else", "on"});
+  ObjReader o(r_, n,
+              {"name", "kind", "task", "condition", "outcome", "next", "then", "else", "on"});
   if (!o.ok()) return;
   w->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &w->name);
   if (const Node* v = o.Required("kind")) {
     std::string kind;
     static const std::pair<const char*, runtime::WorkflowNode::Kind> kKinds[] = {
-        {"initial", WorkflowNode::Kind::kInitial},   {"task", WorkflowNode::Kind::kTask},
-        {"decision", WorkflowNode::Kind::kDecision}, {"merge", WorkflowNode::Kind::kMerge},
+        {"initial", WorkflowNode::Kind::kInitial},
+        {"task", WorkflowNode::Kind::kTask},
+        {"decision", WorkflowNode::Kind::kDecision},
+        {"merge", WorkflowNode::Kind::kMerge},
         {"final", WorkflowNode::Kind::kFinal}};
     bool found = false;
     if (r_.String(*v, &kind)) {
@@ -415,8 +438,9 @@ void BundleReader::WorkflowNode(const Node& n, runtime::WorkflowNode* w) const {
         }
       }
       if (!found) {
-        r_.Report(r_.style().invalid, *v,
-                  "unknown node kind " + Quote(kind) + "; one of initial, task, decision, merge, final");
+        r_.Report(
+            r_.style().invalid, *v,
+            "unknown node kind " + Quote(kind) + "; one of initial, task, decision, merge, final");
       }
     }
   }

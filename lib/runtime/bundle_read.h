@@ -1,8 +1,9 @@
 // The bundle reader's parts (schema level), shared by bundle_read.cpp and fsm_read.cpp.
 #pragma once
 
-#include "node_read.h"
 #include "tcc/runtime/bundle.h"
+
+#include "node_read.h"
 
 namespace tcc::runtime {
 

@@ -24,8 +24,8 @@ struct ContextValue {
 /// What the pipeline hands to resolution for one task: its context and the selected skill.
 struct TaskContext {
   std::map<std::string, ContextValue> symbols;
-  std::string skill;             // selected (or given) composed skill
-  std::string selection_reason;  // "clearance <= 0.5 mm"
+  std::string skill;                   // selected (or given) composed skill
+  std::string selection_reason;        // "clearance <= 0.5 mm"
   std::vector<Argument> skill_params;  // skill parameter -> context expression (selection rule)
   /// Why each selection candidate did not apply (notes for "no skill selected").
   std::vector<std::pair<SourceLoc, std::string>> rejected;
@@ -48,16 +48,16 @@ struct ResolvedParam {
 };
 
 struct ResolvedModel {
-  std::string name;    // the skill's model instance
-  std::string bound;   // the part or workflow model it stands for
+  std::string name;   // the skill's model instance
+  std::string bound;  // the part or workflow model it stands for
 };
 
 struct TaskInstance {
-  std::string path;   // "insert_littlerotor", or "screw_a/drive" inside a sub-workflow
-  std::string task;   // the task of `tasks:` (empty for a skill node)
+  std::string path;  // "insert_littlerotor", or "screw_a/drive" inside a sub-workflow
+  std::string task;  // the task of `tasks:` (empty for a skill node)
   std::string skill;
   std::string selection_reason;
-  SourceLoc loc;      // the workflow node, or the task
+  SourceLoc loc;  // the workflow node, or the task
   std::vector<ResolvedParam> params;
   std::vector<ResolvedModel> models;
 
@@ -74,7 +74,7 @@ struct ResolvedFlowParam {
   Type type;
   std::string unit;
   std::optional<Value> value;
-  bool runtime = false;  // written by a task while the program runs
+  bool runtime = false;                       // written by a task while the program runs
   std::vector<std::string> readers, writers;  // "task.param"
 };
 
@@ -83,8 +83,8 @@ struct ResolvedFlowParam {
 struct FlatNode {
   std::string name;
   enum class Kind { kTask, kDecision, kMerge, kFinal } kind = Kind::kTask;
-  std::string instance;   // kTask
-  std::string condition;  // kDecision, with flow parameters renamed to their paths
+  std::string instance;             // kTask
+  std::string condition;            // kDecision, with flow parameters renamed to their paths
   std::string outcome = "success";  // kFinal
   std::string next, then_node, else_node;
 };

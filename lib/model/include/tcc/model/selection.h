@@ -18,7 +18,7 @@ namespace tcc::model {
 struct InferSpec {
   std::string rulebase;  // a file reference (std:rulebases/peg_in_hole.fll)
   SourceLoc loc;
-  std::vector<Argument> inputs;                              // rule-base input -> context expression
+  std::vector<Argument> inputs;  // rule-base input -> context expression
   std::vector<std::pair<std::string, std::string>> outputs;  // rule-base output -> context symbol
 };
 

@@ -37,9 +37,9 @@ struct ParamDecl {
   ParamSet set = ParamSet::kSecondary;
   std::optional<ExprText> default_value;
   std::optional<double> min, max;  // SI, scalars only
-  bool teach = false;   // may be taught at run time when no value is given
-  bool hidden = false;  // kept out of user-facing views (teachingPlugin `hide`)
-  bool output = false;  // written by the skill (a recognised pose)
+  bool teach = false;              // may be taught at run time when no value is given
+  bool hidden = false;             // kept out of user-facing views (teachingPlugin `hide`)
+  bool output = false;             // written by the skill (a recognised pose)
   std::optional<Derivation> derive;
   std::string display_name;
   std::string description;
@@ -115,8 +115,8 @@ struct SkillNode {
   Kind kind = Kind::kCall;
   std::string call;  // atomic skill or command
   SourceLoc call_loc;
-  std::vector<Argument> args;  // by name
-  ExprText condition;          // decisions
+  std::vector<Argument> args;       // by name
+  ExprText condition;               // decisions
   std::string outcome = "success";  // final nodes
   std::vector<ModelAction> model_actions;
   std::string display_name;
@@ -190,7 +190,7 @@ struct MasterFrame {
 struct ModelMaster {
   std::string name;
   SourceLoc loc;
-  std::string file;   // 3D model file (mesh, or the teachingPlugin's VRML)
+  std::string file;  // 3D model file (mesh, or the teachingPlugin's VRML)
   std::string image;
   std::vector<MasterFrame> frames;
 };

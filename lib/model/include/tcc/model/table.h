@@ -18,9 +18,9 @@ struct TableColumn {
 };
 
 struct TableRow {
-  std::string key;                      // "M4"
+  std::string key;                       // "M4"
   std::map<std::string, double> values;  // column -> SI value
-  std::string source;                   // where the numbers come from
+  std::string source;                    // where the numbers come from
   SourceLoc loc;
 };
 

@@ -13,7 +13,8 @@ namespace tcc::model {
 
 enum class ValueKind { kBool, kInt, kScalar, kVec3, kRotation, kPose, kString };
 
-std::string_view ValueKindName(ValueKind k);  // "bool", "int", "scalar", "vec3", "rotation", "pose", "string"
+std::string_view ValueKindName(
+    ValueKind k);  // "bool", "int", "scalar", "vec3", "rotation", "pose", "string"
 bool ParseValueKind(std::string_view s, ValueKind* k);  // also accepts "frame" (= pose), "double"
 
 /// A static type: a kind plus, for scalars and vectors, a dimension. `poly` marks a bare
@@ -34,8 +35,8 @@ struct Value {
   Type type;
   bool b = false;
   long i = 0;
-  double s = 0;               // scalar, SI
-  Vec3 v = Vec3::Zero();      // vec3, SI
+  double s = 0;           // scalar, SI
+  Vec3 v = Vec3::Zero();  // vec3, SI
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   Pose pose;
   std::string str;

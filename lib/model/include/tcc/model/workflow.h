@@ -45,7 +45,7 @@ struct WorkflowNode {
   std::string skill;     // kTask without `task`: a skill instantiated directly
   std::string workflow;  // kSubworkflow
   SourceLoc ref_loc;
-  ExprText condition;    // kDecision
+  ExprText condition;               // kDecision
   std::string outcome = "success";  // kFinal
   std::vector<Binding> bindings;    // params
   std::vector<Binding> models;      // skill model instance -> model node / part

@@ -50,10 +50,10 @@ struct Monitor {
   };
   std::string event;
   Kind kind = Kind::kTimeout;
-  double threshold = 0;  // N or N*m (magnitudes)
-  double tolerance = 0;  // m: kReached, and the slack of kDepthReached
-  double depth = 0;      // m
-  double seconds = 0;    // s
+  double threshold = 0;             // N or N*m (magnitudes)
+  double tolerance = 0;             // m: kReached, and the slack of kDepthReached
+  double depth = 0;                 // m
+  double seconds = 0;               // s
   std::optional<model::Vec3> axis;  // unit vector in the task frame
   std::string gripper_state;        // "open", "closed", "failed"
   BValue condition;                 // kCondition: a bool expression
@@ -150,8 +150,8 @@ struct Cylinder {
   double radius = 0;
   double z_min = 0, z_max = 0;
   bool hole = false;
-  bool blind = false;    // holes: the z_max end is closed
-  double chamfer = -1;   // holes: entry chamfer width (m), < 0 for the simulator's default
+  bool blind = false;   // holes: the z_max end is closed
+  double chamfer = -1;  // holes: entry chamfer width (m), < 0 for the simulator's default
   SourceLoc loc;
 };
 
