@@ -52,8 +52,9 @@ bench: setup
 	@$(MAKE) --no-print-directory build
 	@$(PY) bench/run.py --bin $(BUILD)/bin
 
+# The files `make test` checks (tests/scripts/check_format.py): tracked and new .cpp/.h files.
 format:
-	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
+	@$(PY) tests/scripts/check_format.py --root . --fix
 
 tidy: $(BUILD)/build.ninja
 	@git ls-files 'lib/*.cpp' 'tools/*.cpp' | xargs clang-tidy -p $(BUILD) --quiet

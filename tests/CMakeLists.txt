@@ -72,6 +72,9 @@ set(TCC_BIN $<TARGET_FILE:tcc>)
 # The setup installs every program the tests, scripts and Makefile call (issue 18).
 add_test(NAME "setup: every program called is installed by scripts/packages.txt" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/external_programs.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "errors: every case" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_error_cases.py --tcc ${TCC_BIN} --cases ${CMAKE_CURRENT_SOURCE_DIR}/errors)
+# Formatting is checked on the whole tree, so a clean clone of main is checked as a checkout is.
+add_test(NAME "format: every C++ file is clang-formatted" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_format.py --root ${PROJECT_SOURCE_DIR})
+set_tests_properties("format: every C++ file is clang-formatted" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "errors: every code documented and tested" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_codes.py --root ${PROJECT_SOURCE_DIR})
 # One test per golden entry, so a failure names its file and the entries run in parallel.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.txt)
