@@ -28,14 +28,14 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
                          SourceManager& sources, DiagnosticEngine& diags) {
   CompileResult result;
   std::optional<model::Project> project = load::LoadProject(path, options.load, sources, diags);
-  if (!project || diags.has_errors() || options.stop_after == "load") {
-    result.stopped = options.stop_after == "load";
+  if (!project || diags.has_errors() || options.stop_after == StopAfter::kLoad) {
+    result.stopped = options.stop_after == StopAfter::kLoad;
     return result;
   }
   resolve::ResolveOptions ro;
   ro.profile = options.profile;
-  if (!resolve::CheckProgram(*project, ro, diags) || options.stop_after == "check") {
-    result.stopped = options.stop_after == "check";
+  if (!resolve::CheckProgram(*project, ro, diags) || options.stop_after == StopAfter::kCheck) {
+    result.stopped = options.stop_after == StopAfter::kCheck;
     return result;
   }
   // Anchoring (spec/anchor.md): templated parts start where the world file perceived them.
@@ -52,8 +52,8 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
   project = std::move(analyzed.analysis.project);
   model::ResolvedProgram program =
       resolve::ResolveProgram(*project, analyzed.contexts.ForResolve(), ro, diags);
-  if (diags.has_errors() || options.stop_after == "resolve") {
-    result.stopped = options.stop_after == "resolve";
+  if (diags.has_errors() || options.stop_after == StopAfter::kResolve) {
+    result.stopped = options.stop_after == StopAfter::kResolve;
     return result;
   }
   emit::BundleInput in;

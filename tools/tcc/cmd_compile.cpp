@@ -2,6 +2,9 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tcc/pipeline/compile.h"
 
@@ -10,6 +13,25 @@
 namespace tcc::tool {
 
 namespace {
+// The stages --stop-after accepts: CLI11 rejects any other value, listing these names.
+const std::vector<std::pair<std::string, pipeline::StopAfter>> kStopStages = {
+    {"load", pipeline::StopAfter::kLoad},
+    {"check", pipeline::StopAfter::kCheck},
+    {"resolve", pipeline::StopAfter::kResolve}};
+
+pipeline::StopAfter StopStage(const std::string& name) {
+  for (const auto& [stage_name, stage] : kStopStages) {
+    if (stage_name == name) return stage;
+  }
+  return pipeline::StopAfter::kNone;  // the option was not given
+}
+
+std::vector<std::string> StopStageNames() {
+  std::vector<std::string> names;
+  for (const auto& stage : kStopStages) names.push_back(stage.first);
+  return names;
+}
+
 struct CompileCommandOptions {
   std::string file;
   std::string output = "out";
@@ -26,7 +48,7 @@ int RunCompileCommand(const CompileCommandOptions& o) {
   if (!ConfigureEngine(o.diag, diags)) return kExitUsage;
   pipeline::CompileOptions options;
   options.output_dir = o.output;
-  options.stop_after = o.stop_after;
+  options.stop_after = StopStage(o.stop_after);
   options.profile = o.profile;
   options.world = o.world;
   options.load.load_prelude = !o.no_std;
@@ -77,7 +99,7 @@ void RegisterCompile(CLI::App& app, Commands& commands) {
       "comma-separated outputs to write: bundle,urscript,dot,gltf,report (default: all)");
   cmd->add_option("--stop-after", o->stop_after,
                   "stop after a stage and write nothing: load, check, resolve")
-      ->check(CLI::IsMember({"load", "check", "resolve"}));
+      ->check(CLI::IsMember(StopStageNames()));
   cmd->add_option("--profile", o->profile, "controller profile (default: the cell's)");
   cmd->add_option("--world", o->world,
                   "world file the part templates are anchored to (default: the workflow's world:)");

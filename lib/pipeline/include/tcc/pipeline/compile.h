@@ -12,13 +12,16 @@
 
 namespace tcc::pipeline {
 
+/// The stage after which RunCompile ends without writing anything (`tcc compile --stop-after`),
+/// in pipeline order; kNone runs the whole pipeline.
+enum class StopAfter { kNone, kLoad, kCheck, kResolve };
+
 struct CompileOptions {
   load::LoadOptions load;
   std::string output_dir;
   /// Which outputs to write: bundle, urscript, dot, gltf, report (empty: all).
   std::set<std::string> emit;
-  /// Stop after this stage (load, check, plan, resolve) and write nothing.
-  std::string stop_after;
+  StopAfter stop_after = StopAfter::kNone;
   std::string profile;
   AssemblyOptions assembly;  // its `load` is not used
   /// The world file templated parts are anchored to; empty: the workflow's `world:`.
