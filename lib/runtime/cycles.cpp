@@ -122,20 +122,20 @@ Outcome Executor::RunCycles() {
     Outcome abort;
     if (!Tick(&abort)) return abort;
     if (std::optional<Outcome> o = FireInjections()) return *o;
-    std::string done = backend_.Step();
+    StepResult step = backend_.Step();
     Sample();
     if (std::optional<Outcome> o = Observe()) {
       Sample(true);  // the wrench that made the observer fire
       return *o;
     }
-    if (!done.empty()) {
+    if (!step.running()) {
       Sample(true);
       Emit(Event(now(), "observer")
                .Text("path", innermost_path())
                .Text("kind", "activity")
-               .Text("event", done));
+               .Text("event", step.outcome));
       Outcome o;
-      o.name = done;
+      o.name = step.outcome;
       return o;
     }
   }

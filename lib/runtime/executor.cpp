@@ -290,17 +290,22 @@ std::string Executor::RunCall(const Call& call, const std::string& path) {
   }
   std::map<std::string, std::string> args;
   for (const auto& [k, v] : a.config) args[k] = ValueJson(v);
-  std::string error = backend_.Begin(a);
-  std::string result = error.empty() ? "" : "error: " + error;
-  while (result.empty()) {
+  BeginResult begun = backend_.Begin(a);
+  // The call event's `result`: the outcome, "error: <why>" when it did not start, or "interrupted".
+  std::string result = begun.started() ? "" : "error: " + begun.error;
+  while (begun.started()) {
     Outcome abort;
     if (!Tick(&abort)) {
       pending_abort_ = abort;
       result = "interrupted";
       break;
     }
-    result = backend_.Step();
+    StepResult step = backend_.Step();
     Sample();
+    if (!step.running()) {
+      result = step.outcome;
+      break;
+    }
   }
   backend_.BeginStop();
   Event e(now(), "call");

@@ -159,12 +159,12 @@ Outcome Executor::RunActivity(const State& s, const std::string& path, const Con
   a.target = task_->target;
   a.path = path;
   a.hand = TaskHand();
-  std::string begin_error = backend_.Begin(a);
-  if (!begin_error.empty()) {
-    Emit(Event(now(), "error").Text("path", path).Text("message", begin_error));
+  BeginResult begun = backend_.Begin(a);
+  if (!begun.started()) {
+    Emit(Event(now(), "error").Text("path", path).Text("message", begun.error));
     Outcome o;
     o.name = kAborted;
-    o.reason = begin_error;
+    o.reason = begun.error;
     return o;
   }
   Outcome o = RunCycles();

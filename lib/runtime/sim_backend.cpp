@@ -116,7 +116,7 @@ void SimBackend::SetTcp(const Pose& p) {
   }
 }
 
-std::string SimBackend::Begin(const Activity& a) {
+BeginResult SimBackend::Begin(const Activity& a) {
   act_ = a;
   act_done_ = false;
   act_start_ = s_.time;
@@ -131,11 +131,12 @@ std::string SimBackend::Begin(const Activity& a) {
   if (skill == "move_cartesian" || skill == "guarded_cartesian") {
     guarded_ = skill == "guarded_cartesian";
     std::optional<Pose> goal = PoseOf(a, "goal");
-    if (!goal) return "no goal pose";
+    if (!goal) return BeginResult::Rejected("no goal pose");
     double speed =
         std::min(Num(a, "speed", guarded_ ? k_.guarded_speed : rb.max_speed), rb.max_speed);
     double acc = std::min(Num(a, "acceleration", rb.max_acceleration), rb.max_acceleration);
-    if (speed <= 0 || acc <= 0) return "speed and acceleration must be positive";
+    if (speed <= 0 || acc <= 0)
+      return BeginResult::Rejected("speed and acceleration must be positive");
     move_ = CartesianMove(s_.tcp, *goal, speed, acc, k_.angular_speed, k_.angular_acceleration);
     goal_ = goal;
     threshold_ = Num(a, "force_threshold", 0);
@@ -144,11 +145,11 @@ std::string SimBackend::Begin(const Activity& a) {
     Vec3 local = axis != a.config.end() ? axis->second.v.normalized() : Vec3::UnitZ();
     axis_ = frame.rotation * local;
     mode_ = Mode::kMove;
-    return "";
+    return BeginResult::Started();
   }
   if (skill == "cylinder_insert" || skill == "press") {
     std::optional<Pose> frame = PoseOf(a, "task_frame");
-    if (!frame) return "no task_frame";
+    if (!frame) return BeginResult::Rejected("no task_frame");
     task_frame_ = *frame;
     bool insert = skill == "cylinder_insert";
     f_des_ = Num(a, insert ? "insertion_force" : "force", 0);
@@ -159,11 +160,11 @@ std::string SimBackend::Begin(const Activity& a) {
     damping_ = Num(a, "damping", k_.damping);
     timeout_ = Num(a, "timeout", std::numeric_limits<double>::infinity());
     max_force_ = Num(a, "max_force", rb.max_force);
-    if (damping_ <= 0) return "damping must be positive";
+    if (damping_ <= 0) return BeginResult::Rejected("damping must be positive");
     axis_ = task_frame_.rotation * Vec3::UnitZ() * (f_des_ < 0 ? -1.0 : 1.0);
     mode_ = Mode::kForce;
     s_.force_mode = true;
-    return "";
+    return BeginResult::Started();
   }
   if (skill == "screw_in") {
     task_frame_ =
@@ -172,31 +173,34 @@ std::string SimBackend::Begin(const Activity& a) {
     screw_speed_ = Num(a, "speed", 2 * std::numbers::pi);
     timeout_ = Num(a, "timeout", std::numeric_limits<double>::infinity());
     pitch_ = Num(a, "pitch", k_.screw_pitch);
-    if (screw_speed_ <= 0 || pitch_ <= 0) return "speed and pitch must be positive";
+    if (screw_speed_ <= 0 || pitch_ <= 0)
+      return BeginResult::Rejected("speed and pitch must be positive");
     screw_angle_ = 0;
     seat_angle_ = -1;
     seat_travel_ = SeatTravel();
     axis_ = -(task_frame_.rotation * Vec3::UnitZ());
     mode_ = Mode::kScrew;
     s_.force_mode = true;
-    return "";
+    return BeginResult::Started();
   }
   double duration = 0;
   if (skill == "gripper") {
     std::string action = Str(a, "action");
-    if (action != "open" && action != "close") return "gripper action must be open or close";
+    if (action != "open" && action != "close")
+      return BeginResult::Rejected("gripper action must be open or close");
     duration = k_.gripper_time;
   } else if (skill == "tool_change") {
     duration = k_.tool_change_time;
   } else if (skill == "recognize") {
-    if (PartIndex(Str(a, "part")) < 0) return "unknown part " + Str(a, "part");
+    if (PartIndex(Str(a, "part")) < 0)
+      return BeginResult::Rejected("unknown part " + Str(a, "part"));
     duration = k_.recognize_time;
   } else {
-    return "the simulator does not implement atomic skill '" + skill + "'";
+    return BeginResult::Rejected("the simulator does not implement atomic skill '" + skill + "'");
   }
   timed_end_ = s_.time + duration;
   mode_ = Mode::kTimed;
-  return "";
+  return BeginResult::Started();
 }
 
 double SimBackend::SeatTravel() const {
@@ -228,7 +232,7 @@ double SimBackend::SeatTravel() const {
   return k_.screw_turns * Num(act_, "pitch", k_.screw_pitch);
 }
 
-std::string SimBackend::Step() {
+StepResult SimBackend::Step() {
   ++cycles_;
   s_.time = static_cast<double>(cycles_) * dt_;
   const double t = s_.time - act_start_;
@@ -252,10 +256,10 @@ std::string SimBackend::Step() {
       break;
   }
   UpdateSensors(t);
-  if (act_done_ || mode_ == Mode::kStop || mode_ == Mode::kIdle) return "";
-  std::string outcome = Completion(t);
-  if (!outcome.empty()) act_done_ = true;
-  return outcome;
+  if (act_done_ || mode_ == Mode::kStop || mode_ == Mode::kIdle) return StepResult::Running();
+  StepResult result = Completion(t);
+  if (!result.running()) act_done_ = true;
+  return result;
 }
 
 void SimBackend::ForceStep(double t) {

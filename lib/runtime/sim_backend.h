@@ -39,8 +39,8 @@ class SimBackend : public Backend {
   SimBackend(const Bundle& bundle, const SimOptions& options);
 
   std::string name() const override { return "sim"; }
-  std::string Begin(const Activity& activity) override;
-  std::string Step() override;
+  BeginResult Begin(const Activity& activity) override;
+  StepResult Step() override;
   void BeginStop() override;
   bool stopped() const override { return mode_ != Mode::kStop; }
   const Sensors& sensors() const override { return s_; }
@@ -59,7 +59,7 @@ class SimBackend : public Backend {
   void ScrewStep();
   void StopStep();
   void UpdateSensors(double t);
-  std::string Completion(double t);
+  StepResult Completion(double t);
   std::string FinishTimed();
   std::string Grip(bool close);
   bool InFeeder(size_t part, bool in_world) const;

@@ -82,39 +82,41 @@ void SimBackend::UpdateSensors(double t) {
   s_.holding = held_ >= 0 ? bundle_.parts[held_].name : "";
 }
 
-std::string SimBackend::Completion(double t) {
+StepResult SimBackend::Completion(double t) {
   const std::string& skill = act_.skill;
   double f_axis = std::abs(s_.force.dot(axis_));
   switch (mode_) {
     case Mode::kMove:
-      if (guarded_ && s_.wrench_valid && f_axis >= threshold_) return "contact";
+      if (guarded_ && s_.wrench_valid && f_axis >= threshold_) return StepResult::Ended("contact");
       if (t >= move_.duration()) {
         mode_ = Mode::kIdle;
         vel_.setZero();
-        return "reached";
+        return StepResult::Ended("reached");
       }
-      return "";
+      return StepResult::Running();
     case Mode::kForce:
-      if (s_.wrench_valid && s_.force.norm() > max_force_) return "force_exceeded";
+      if (s_.wrench_valid && s_.force.norm() > max_force_)
+        return StepResult::Ended("force_exceeded");
       if (skill == "cylinder_insert" && (s_.tcp.position - start_position_).dot(axis_) >= length_) {
-        return "inserted";
+        return StepResult::Ended("inserted");
       }
       if (skill == "press" && s_.wrench_valid && f_axis >= 0.95 * std::abs(f_des_))
-        return "pressed";
-      if (t >= timeout_) return "timeout";
-      return "";
+        return StepResult::Ended("pressed");
+      if (t >= timeout_) return StepResult::Ended("timeout");
+      return StepResult::Running();
     case Mode::kScrew:
-      if (s_.wrench_valid && std::abs(s_.torque.dot(axis_)) >= threshold_) return "tightened";
-      if (t >= timeout_) return "timeout";
-      return "";
+      if (s_.wrench_valid && std::abs(s_.torque.dot(axis_)) >= threshold_)
+        return StepResult::Ended("tightened");
+      if (t >= timeout_) return StepResult::Ended("timeout");
+      return StepResult::Running();
     case Mode::kTimed:
       if (s_.time + 1e-12 >= timed_end_) {
         mode_ = Mode::kIdle;
-        return FinishTimed();
+        return StepResult::Ended(FinishTimed());
       }
-      return "";
+      return StepResult::Running();
     default:
-      return "";
+      return StepResult::Running();
   }
 }
 

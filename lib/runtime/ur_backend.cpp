@@ -55,8 +55,10 @@ class UrBackend : public Backend {
   bool runs_programs() const override { return true; }
   ProgramResult RunProgram() override;
 
-  std::string Begin(const Activity&) override { return "the UR backend runs whole programs"; }
-  std::string Step() override { return ""; }
+  BeginResult Begin(const Activity&) override {
+    return BeginResult::Rejected("the UR backend runs whole programs");
+  }
+  StepResult Step() override { return StepResult::Running(); }
   void BeginStop() override {}
   bool stopped() const override { return true; }
   const Sensors& sensors() const override { return sensors_; }

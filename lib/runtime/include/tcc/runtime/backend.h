@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "tcc/model/pose.h"
 #include "tcc/model/value.h"
@@ -60,6 +61,33 @@ struct ProgramResult {
   size_t bytes_sent = 0;
 };
 
+/// Whether Backend::Begin started the activity. Started or rejected is a closed set, so it is
+/// an enum (it was an error text that was empty on success); the error itself is free text.
+struct BeginResult {
+  enum class Kind { kStarted, kRejected };
+  Kind kind = Kind::kStarted;
+  std::string error;  // kRejected: why, for the user
+
+  static BeginResult Started() { return {}; }
+  static BeginResult Rejected(std::string error) { return {Kind::kRejected, std::move(error)}; }
+  bool started() const { return kind == Kind::kStarted; }
+};
+
+/// What one control cycle did to the current activity. Running or ended is a closed set, so it
+/// is an enum (it was an outcome that was empty while running). The outcome an activity ends on
+/// stays a string: it is one of the outcomes its atomic skill declares
+/// (spec/std/skills/atomic.yaml), and the user's transitions name it as their event, like any
+/// user-defined outcome.
+struct StepResult {
+  enum class Kind { kRunning, kEnded };
+  Kind kind = Kind::kRunning;
+  std::string outcome;  // kEnded: the outcome, never empty
+
+  static StepResult Running() { return {}; }
+  static StepResult Ended(std::string outcome) { return {Kind::kEnded, std::move(outcome)}; }
+  bool running() const { return kind == Kind::kRunning; }
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -70,11 +98,11 @@ class Backend {
   virtual bool runs_programs() const { return false; }
   virtual ProgramResult RunProgram() { return {}; }
 
-  /// Starts an activity. A non-empty error text ends the state on `aborted`.
-  virtual std::string Begin(const Activity& activity) = 0;
+  /// Starts an activity. A rejected one ends the state on `aborted`, with the error.
+  virtual BeginResult Begin(const Activity& activity) = 0;
   /// One control cycle: advances the current activity (or the stop, or holding still) and the
-  /// sensors. Returns the outcome the activity ended on by itself, or "" while it runs.
-  virtual std::string Step() = 0;
+  /// sensors. Ended, with its outcome, on the cycle the activity ends by itself; else running.
+  virtual StepResult Step() = 0;
   /// The exit handler's part on the robot: decelerate to rest, end force mode, switch the
   /// tool off. Step() carries the stop on until stopped().
   virtual void BeginStop() = 0;
