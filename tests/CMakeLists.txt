@@ -16,6 +16,7 @@ endfunction()
 
 tcc_unit_test(support
   unit/support/diagnostic_engine_test.cpp
+  unit/support/diag_capture_test.cpp
   unit/support/render_test.cpp
   unit/support/strings_test.cpp
   unit/support/text_out_test.cpp)

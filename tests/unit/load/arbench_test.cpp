@@ -6,6 +6,8 @@
 
 #include "tcc/load/document.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -41,7 +43,7 @@ const char* kPeg = R"({
 
 struct Loaded {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<load::ArbenchPart> part;
 };
 
@@ -63,7 +65,6 @@ const model::Feature* Find(const load::ArbenchPart& p, const std::string& name) 
 TEST_CASE("arbench: primitives are inferred from the keys present", "[load]") {
   auto l = Load(kPeg);
   REQUIRE(l->part);
-  CHECK(l->diags.size() == 0);
   CHECK(Find(*l->part, "tip")->primitive.kind == model::PrimitiveKind::kCylinder);
   CHECK(Find(*l->part, "edge")->primitive.kind == model::PrimitiveKind::kCircle);
   CHECK(Find(*l->part, "top")->primitive.kind == model::PrimitiveKind::kPlane);
@@ -108,15 +109,12 @@ TEST_CASE("arbench: features are sorted by name", "[load]") {
 TEST_CASE("arbench: structural errors point at the offending key", "[load]") {
   auto l = Load(
       R"({"label": "x", "placement": {"origin": [0, 0], "rotation": {"axis": [0,0,1], "angle": 0}}, "features": {}})");
-  auto d = l->diags.Sorted();
-  REQUIRE(d.size() == 1);
-  CHECK(d[0].code == DiagCode::kArbenchWrongType);
-  CHECK(d[0].loc.column == 40);
+  CHECK(l->diags.Expect(DiagCode::kArbenchWrongType, "3 numbers, not 2").loc.column == 40);
 }
 
 TEST_CASE("placements.csv rows become poses", "[load]") {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   FileId f = sm.AddBuffer(
       "placements.csv",
       "Label,x [m],y [m],z "

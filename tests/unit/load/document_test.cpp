@@ -2,12 +2,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
 struct Parsed {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Node> node;
 };
 std::unique_ptr<Parsed> Yaml(const std::string& text) {
@@ -43,22 +45,17 @@ TEST_CASE("yaml nodes carry 1-based positions, key paths and lengths", "[load]")
 TEST_CASE("duplicate keys are errors with a note at the first", "[load]") {
   auto p = Yaml("a: 1\nb: 2\na: 3\n");
   REQUIRE(p->node);
-  auto diags = p->diags.Sorted();
-  REQUIRE(diags.size() == 1);
-  CHECK(diags[0].code == DiagCode::kDuplicateKey);
-  CHECK(diags[0].loc.line == 3);
-  REQUIRE(diags[0].notes.size() == 1);
-  CHECK(diags[0].notes[0].loc.line == 1);
+  Diagnostic d = p->diags.Expect(DiagCode::kDuplicateKey, "'a'");
+  CHECK(d.loc.line == 3);
+  REQUIRE(d.notes.size() == 1);
+  CHECK(d.notes[0].loc.line == 1);
   CHECK(p->node->Find("a")->scalar == "1");
 }
 
 TEST_CASE("yaml syntax errors have a position", "[load]") {
   auto p = Yaml("a: [1, 2\nb: 3\n");
   CHECK_FALSE(p->node);
-  auto diags = p->diags.Sorted();
-  REQUIRE(diags.size() == 1);
-  CHECK(diags[0].code == DiagCode::kYamlSyntax);
-  CHECK(diags[0].loc.line >= 1);
+  CHECK(p->diags.Expect(DiagCode::kYamlSyntax).loc.line >= 1);
 }
 
 TEST_CASE("alias expansion is bounded", "[load]") {
@@ -71,25 +68,28 @@ TEST_CASE("alias expansion is bounded", "[load]") {
   }
   auto p = Yaml(bomb);
   CHECK_FALSE(p->node);
-  CHECK(p->diags.Sorted()[0].code == DiagCode::kDocumentTooLarge);
+  p->diags.Expect(DiagCode::kDocumentTooLarge);
 }
 
 TEST_CASE("deep nesting is a diagnostic, not a stack overflow", "[load]") {
   auto p = Yaml(std::string(100000, '[') + std::string(100000, ']'));
   CHECK_FALSE(p->node);
-  CHECK(p->diags.Sorted()[0].code == DiagCode::kNestingTooDeep);
+  p->diags.Expect(DiagCode::kNestingTooDeep);
 }
 
 TEST_CASE("strict json: NaN, trailing commas and comments are errors at their position", "[load]") {
   auto p = Json("{\n  \"a\": NaN\n}\n");
   CHECK_FALSE(p->node);
-  auto d = p->diags.Sorted();
-  REQUIRE(d.size() == 1);
-  CHECK(d[0].code == DiagCode::kJsonSyntax);
-  CHECK(d[0].loc.line == 2);
-  CHECK_FALSE(Json("[1, 2,]")->node);
-  CHECK_FALSE(Json("// c\n{}")->node);
-  CHECK_FALSE(Json("{\"a\": 1} x")->node);
+  CHECK(p->diags.Expect(DiagCode::kJsonSyntax, "NaN").loc.line == 2);
+  auto trailing = Json("[1, 2,]");
+  CHECK_FALSE(trailing->node);
+  trailing->diags.Expect(DiagCode::kJsonSyntax, "trailing comma");
+  auto comment = Json("// c\n{}");
+  CHECK_FALSE(comment->node);
+  comment->diags.Expect(DiagCode::kJsonSyntax, "unexpected '/'");
+  auto after = Json("{\"a\": 1} x");
+  CHECK_FALSE(after->node);
+  after->diags.Expect(DiagCode::kJsonSyntax, "after the document's value");
 }
 
 TEST_CASE("json is read into a located tree with quoted strings", "[load]") {
@@ -104,5 +104,5 @@ TEST_CASE("json is read into a located tree with quoted strings", "[load]") {
 TEST_CASE("json duplicate keys are reported", "[load]") {
   auto p = Json("{\"a\": 1, \"a\": 2}");
   REQUIRE(p->node);
-  CHECK(p->diags.Sorted()[0].code == DiagCode::kDuplicateKey);
+  p->diags.Expect(DiagCode::kDuplicateKey, "'a'");
 }

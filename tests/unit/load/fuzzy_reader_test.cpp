@@ -4,6 +4,8 @@
 
 #include "tcc/load/fuzzy.h"
 
+#include "../diag_capture.h"
+
 using tcc::DiagCode;
 using tcc::model::FuzzyExpression;
 using tcc::model::FuzzyHedge;
@@ -13,19 +15,20 @@ namespace {
 
 struct Result {
   tcc::SourceManager sources;
-  tcc::DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   std::optional<tcc::model::FuzzyEngine> engine;
 
-  // The one error (warnings such as an empty rule block are left out).
+  // The one error. These tests are about errors: Errors() consumes every diagnostic, so the
+  // warnings (an empty rule block...) are left out on purpose, not by forgetting them.
   const tcc::Diagnostic& Only() {
     std::vector<tcc::Diagnostic> errors = Errors();
     REQUIRE(errors.size() == 1);
     only = errors[0];
     return only;
   }
-  std::vector<tcc::Diagnostic> Errors() const {
+  std::vector<tcc::Diagnostic> Errors() {
     std::vector<tcc::Diagnostic> out;
-    for (const tcc::Diagnostic& d : diags.Sorted()) {
+    for (const tcc::Diagnostic& d : diags.TakeAll()) {
       if (d.severity >= tcc::Severity::kError) out.push_back(d);
     }
     return out;
@@ -77,7 +80,6 @@ RuleBlock: main
 TEST_CASE("FLL: variables, terms, operators and rule trees") {
   auto r = Read("tipper.fll", kFll);
   REQUIRE(r->engine);
-  CHECK(r->diags.size() == 0);
   const tcc::model::FuzzyEngine& e = *r->engine;
   CHECK(e.name == "tipper");
   CHECK(e.description == "service and food");
@@ -179,7 +181,7 @@ TEST_CASE("FLL: duplicate names, bad ranges, formulas") {
   auto r = Read("e.fll",
                 "InputVariable: x\n  range: 1 0\n  term: t Ramp 0 1\n  term: t Ramp 1 0\n"
                 "OutputVariable: x\n  range: 0 1\n  term: f Function sin(x) + z\n");
-  std::vector<tcc::Diagnostic> all = r->diags.Sorted();
+  std::vector<tcc::Diagnostic> all = r->diags.TakeAll();
   REQUIRE(all.size() == 5);  // range, duplicate term, duplicate variable, formula, no rule blocks
   CHECK(all[0].code == DiagCode::kFuzzyNoRules);
   CHECK(all[1].code == DiagCode::kFuzzyInvalidRange);
@@ -194,6 +196,7 @@ TEST_CASE("formulas follow fuzzylite's precedence") {
                 "InputVariable: a\n  range: 0 1\nOutputVariable: y\n  range: 0 1\n"
                 "  term: f Function 1 + 2 * a ^ 2 ^ 3 and ~a\nRuleBlock:\n");
   REQUIRE(r->engine);
+  r->diags.Expect(DiagCode::kFuzzyNoRules, "has no rules");
   const tcc::model::FuzzyFormula& f = r->engine->outputs[0].terms[0].function;
   REQUIRE(f.name == "and");
   CHECK(f.args[0].name == "+");
@@ -233,7 +236,6 @@ MF2='generous':'trimf',[20 25 30]
 2, 2 (1) : 2
 )");
   REQUIRE(r->engine);
-  CHECK(r->diags.size() == 0);
   const auto& e = *r->engine;
   CHECK(e.inputs[0].terms[0].parameters == std::vector<double>{0, 1.5});   // Gaussian c sigma
   CHECK(e.inputs[0].terms[1].parameters == std::vector<double>{5, 2, 4});  // Bell c a b
@@ -299,7 +301,7 @@ rule_blocks:
 
 TEST_CASE("FLD input data: header, comments, blank lines, extra columns") {
   tcc::SourceManager sources;
-  tcc::DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   tcc::FileId f = sources.AddBuffer("d.fld", "a b y\n# comment\n1 2 99\n\n3.5 -4e-1\n");
   auto rows = tcc::load::ReadFld(sources, f, 2, diags);
   REQUIRE(rows);
@@ -310,7 +312,7 @@ TEST_CASE("FLD input data: header, comments, blank lines, extra columns") {
 
   tcc::FileId bad = sources.AddBuffer("bad.fld", "a b\n1 2\n1\n1 x\n");
   CHECK_FALSE(tcc::load::ReadFld(sources, bad, 2, diags));
-  std::vector<tcc::Diagnostic> all = diags.Sorted();
+  std::vector<tcc::Diagnostic> all = diags.TakeAll();
   REQUIRE(all.size() == 2);
   CHECK(all[0].loc.line == 3);
   CHECK(all[1].loc.line == 4);

@@ -4,6 +4,8 @@
 
 #include "tcc/load/document.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -39,40 +41,37 @@ TEST_CASE("JSON trees match the YAML reader's", "[load][json]") {
   for (const char* text : texts) {
     INFO(text);
     SourceManager sm;
-    DiagnosticEngine diags;
+    testing::DiagCapture diags;
     FileId f = sm.AddBuffer("t.json", text);
     std::optional<model::Node> yaml = load::ParseYaml(sm, f, diags);
     std::optional<model::Node> json = load::ParseJson(sm, f, diags);
     REQUIRE(yaml);
     REQUIRE(json);
-    CHECK(diags.size() == 0);
-    Same(*yaml, *json);
+    Same(*yaml, *json);  // and diags, a DiagCapture, checks that neither reader reported
   }
 }
 
 TEST_CASE("JSON strings are decoded and duplicate keys keep the first", "[load][json]") {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   FileId f = sm.AddBuffer("t.json", "\xEF\xBB\xBF{\"k\": \"\\u00e9\\ud83d\\ude00\", \"k\": 2}");
   std::optional<model::Node> n = load::ParseJson(sm, f, diags);
   REQUIRE(n);
   REQUIRE(n->keys.size() == 1);
   CHECK(n->items[0].scalar == "\xC3\xA9\xF0\x9F\x98\x80");
-  REQUIRE(diags.size() == 1);
-  CHECK(diags.Sorted()[0].code == DiagCode::kDuplicateKey);
-  CHECK(diags.Sorted()[0].notes.size() == 1);
+  CHECK(diags.Expect(DiagCode::kDuplicateKey, "'k'").notes.size() == 1);
 }
 
 TEST_CASE("JSON nesting and size limits are diagnosed, not crashed on", "[load][json]") {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::string deep = std::string(100000, '[') + std::string(100000, ']');
   FileId f = sm.AddBuffer("deep.json", deep);
   CHECK(!load::ParseJson(sm, f, diags));
-  CHECK(diags.Sorted().back().code == DiagCode::kNestingTooDeep);
+  diags.Expect(DiagCode::kNestingTooDeep);
   load::DocumentLimits limits;
   limits.max_nodes = 10;
   FileId g = sm.AddBuffer("big.json", "[1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]");
   CHECK(!load::ParseJson(sm, g, diags, limits));
-  CHECK(diags.Sorted().back().code == DiagCode::kDocumentTooLarge);
+  diags.Expect(DiagCode::kDocumentTooLarge, "more than 10 nodes");
 }

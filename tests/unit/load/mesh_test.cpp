@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -49,10 +51,9 @@ SourceLoc Ref() {
 TEST_CASE("an ascii STL tetrahedron is welded into a closed mesh in metres", "[load]") {
   InMemoryFileSystem fs;
   fs.Add("tet.stl", kTet);
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto mesh = load::LoadMesh(fs, "tet.stl", 1e-3, Ref(), diags);
   REQUIRE(mesh);
-  CHECK(diags.size() == 0);
   CHECK(mesh->triangles.size() == 4);
   CHECK(mesh->vertices.size() == 4);
   CHECK(mesh->closed());
@@ -64,12 +65,11 @@ TEST_CASE("an open mesh and a degenerate triangle are reported", "[load]") {
   open = open.substr(0, open.find("facet normal 1 1 1")) + "endsolid tet\n";
   InMemoryFileSystem fs;
   fs.Add("open.stl", open);
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto mesh = load::LoadMesh(fs, "open.stl", 1e-3, Ref(), diags);
   REQUIRE(mesh);
   CHECK(mesh->boundary_edges == 3);
-  REQUIRE(diags.size() == 1);
-  CHECK(diags.Sorted()[0].code == DiagCode::kMeshOpen);
+  diags.Expect(DiagCode::kMeshOpen, "(3 boundary edge(s))");
 }
 
 TEST_CASE("OBJ and PLY read through the file system interface", "[load]") {
@@ -79,24 +79,27 @@ TEST_CASE("OBJ and PLY read through the file system interface", "[load]") {
          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
          "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
          "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto obj = load::LoadMesh(fs, "q.obj", 1, Ref(), diags);
   REQUIRE(obj);
   CHECK(obj->triangles.size() == 2);  // the quad is triangulated
   auto ply = load::LoadMesh(fs, "t.ply", 1, Ref(), diags);
   REQUIRE(ply);
   CHECK(ply->triangles.size() == 1);
+  // A lone quad or triangle is not closed.
+  diags.Expect(DiagCode::kMeshOpen, "'q.obj'");
+  diags.Expect(DiagCode::kMeshOpen, "'t.ply'");
 }
 
 TEST_CASE("unreadable meshes are errors, not crashes", "[load]") {
   InMemoryFileSystem fs;
   fs.Add("bad.stl", "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0\n");
   fs.Add("empty.stl", "");
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   CHECK_FALSE(load::LoadMesh(fs, "bad.stl", 1, Ref(), diags));
   CHECK_FALSE(load::LoadMesh(fs, "empty.stl", 1, Ref(), diags));
   CHECK_FALSE(load::LoadMesh(fs, "missing.stl", 1, Ref(), diags));
-  auto d = diags.Sorted();
-  REQUIRE(d.size() == 3);
-  CHECK(d[1].code == DiagCode::kMeshEmpty);
+  diags.Expect(DiagCode::kMeshLoadFailed, "'bad.stl'");
+  diags.Expect(DiagCode::kMeshEmpty, "'empty.stl'");
+  diags.Expect(DiagCode::kMeshLoadFailed, "'missing.stl'");
 }

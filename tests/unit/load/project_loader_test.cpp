@@ -6,14 +6,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
 struct Run {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project;
-  std::vector<Diagnostic> sorted;
 };
 
 std::unique_ptr<Run> LoadFrom(const InMemoryFileSystem& fs, const std::string& entry) {
@@ -22,15 +23,7 @@ std::unique_ptr<Run> LoadFrom(const InMemoryFileSystem& fs, const std::string& e
   o.file_system = &fs;
   o.load_prelude = false;  // these tests are about the project's own files
   r->project = load::LoadProject(entry, o, r->sm, r->diags);
-  r->sorted = r->diags.Sorted();
   return r;
-}
-
-bool Has(const Run& r, DiagCode code) {
-  for (const auto& d : r.sorted) {
-    if (d.code == code) return true;
-  }
-  return false;
 }
 
 const char* kWorkflow = R"(tcc: 1
@@ -71,8 +64,6 @@ TEST_CASE("a project with an import loads completely", "[load]") {
   fs.Add("p/lib/common.yaml", kCommon);
   auto r = LoadFrom(fs, "p/workflow.yaml");
   REQUIRE(r->project);
-  for (const auto& d : r->sorted) INFO(d.message);
-  CHECK(r->sorted.empty());
   const model::Project& p = *r->project;
   CHECK(p.name == "demo");
   CHECK(p.files.size() == 2);
@@ -107,7 +98,7 @@ TEST_CASE("references that leave the project folder are never read", "[load]") {
   fs.Add("secret.json", "{}");
   auto r = LoadFrom(fs, "p/workflow.yaml");
   REQUIRE(r->project);
-  CHECK(Has(*r, DiagCode::kPathEscapesProject));
+  r->diags.Expect(DiagCode::kPathEscapesProject, "'../secret.json'");
   CHECK(r->sm.Find("secret.json") == kNoFile);
 }
 
@@ -121,13 +112,11 @@ TEST_CASE("a symbolic link out of the project is refused", "[load]") {
   std::ofstream(dir / "proj" / "workflow.yaml")
       << "tcc: 1\nname: x\nparts:\n  a: {cad: part.json}\n";
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto project =
       load::LoadProject((dir / "proj" / "workflow.yaml").string(), load::LoadOptions{}, sm, diags);
   REQUIRE(project);
-  auto d = diags.Sorted();
-  REQUIRE(d.size() == 1);
-  CHECK(d[0].code == DiagCode::kPathEscapesProject);
+  diags.Expect(DiagCode::kPathEscapesProject, "'part.json'");
   fs::remove_all(dir);
 }
 
@@ -139,11 +128,11 @@ TEST_CASE("diamond imports are read once; cycles are reported", "[load]") {
   fs.Add("c.yaml", "tcc: 1\nparts:\n  only: {fixed: true}\n");
   auto r = LoadFrom(fs, "w.yaml");
   REQUIRE(r->project);
-  CHECK(r->sorted.empty());
+  r->diags.ExpectNoMore();
   CHECK(r->project->parts.size() == 1);
   fs.Add("c.yaml", "tcc: 1\nimport: a.yaml\n");
   auto r2 = LoadFrom(fs, "w.yaml");
-  CHECK(Has(*r2, DiagCode::kImportCycle));
+  r2->diags.Expect(DiagCode::kImportCycle, "'c.yaml' imports 'a.yaml'");
 }
 
 TEST_CASE("an unreadable entry file is fatal; a broken one yields no project", "[load]") {
@@ -151,10 +140,11 @@ TEST_CASE("an unreadable entry file is fatal; a broken one yields no project", "
   auto r = LoadFrom(fs, "nope.yaml");
   CHECK_FALSE(r->project);
   CHECK(r->diags.has_fatal());
+  CHECK(r->diags.Expect(DiagCode::kInputUnreadable, "'nope.yaml'").severity == Severity::kFatal);
   fs.Add("bad.yaml", "tcc: [\n");
   auto r2 = LoadFrom(fs, "bad.yaml");
   CHECK_FALSE(r2->project);
-  CHECK(Has(*r2, DiagCode::kYamlSyntax));
+  r2->diags.Expect(DiagCode::kYamlSyntax);
 }
 
 TEST_CASE("the mesh unit defaults to mm, glTF to metres", "[load]") {
@@ -165,7 +155,7 @@ TEST_CASE("the mesh unit defaults to mm, glTF to metres", "[load]") {
   o.file_system = &fs;
   o.load_meshes = false;
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto p = load::LoadProject("w.yaml", o, sm, diags);
   REQUIRE(p);
   CHECK(p->parts[0].mesh->scale == 1);

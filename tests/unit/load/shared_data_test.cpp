@@ -8,6 +8,8 @@
 #include "tcc/load/mesh.h"
 #include "tcc/support/file_system.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 namespace fs = std::filesystem;
 
@@ -38,13 +40,11 @@ SourceLoc Ref() {
 TEST_CASE("real ARBench exports load without diagnostics", "[load][shared]") {
   if (!Present("arbench/generated/plate.json")) return;
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   auto plate = LoadPart("arbench/generated/plate.json", sm, diags);
   auto peg = LoadPart("arbench/generated/peg.json", sm, diags);
   REQUIRE(plate);
   REQUIRE(peg);
-  for (const auto& d : diags.Sorted()) INFO(d.message);
-  CHECK(diags.error_count() == 0);
   CHECK(plate->features.size() == 6);
   CHECK(peg->features.size() == 4);
   // The peg is placed at x = 200 mm: its cylinder centre comes out part-local.
@@ -62,7 +62,7 @@ TEST_CASE("real ARBench exports load without diagnostics", "[load][shared]") {
 TEST_CASE("real ARBench meshes and placements load", "[load][shared]") {
   if (!Present("arbench/generated/meshes/plate/full.stl")) return;
   RealFileSystem real;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   for (const char* name : {"plate", "peg"}) {
     auto mesh = load::LoadMesh(real, kData + "/arbench/generated/meshes/" + name + "/full.stl",
                                1e-3, Ref(), diags);
@@ -76,7 +76,6 @@ TEST_CASE("real ARBench meshes and placements load", "[load][shared]") {
     REQUIRE(rows);
     CHECK(rows->count(name) == 1);
   }
-  CHECK(diags.error_count() == 0);
 }
 
 TEST_CASE("meshes of public assemblies load", "[load][shared]") {
@@ -86,11 +85,13 @@ TEST_CASE("meshes of public assemblies load", "[load][shared]") {
   for (const auto& entry : fs::recursive_directory_iterator(kData + "/assemblies")) {
     std::string ext = entry.path().extension().string();
     if (ext != ".obj" && ext != ".stl") continue;
-    DiagnosticEngine diags;
+    testing::DiagCapture diags;
     auto mesh = load::LoadMesh(real, entry.path().string(), 1e-3, Ref(), diags);
     INFO(entry.path().string());
     REQUIRE(mesh);
     CHECK(mesh->triangles.size() > 10);
+    // Third-party meshes may be open or have zero-area triangles: warnings, never errors.
+    for (const Diagnostic& d : diags.TakeAll()) CHECK(d.severity < Severity::kError);
     ++loaded;
   }
   CHECK(loaded >= 10);

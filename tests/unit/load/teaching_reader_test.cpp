@@ -7,13 +7,15 @@
 #include "tcc/load/teaching.h"
 #include "tcc/support/file_system.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
 
 struct Imported {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> library;
   std::optional<load::TeachingImport> result;
 };
@@ -38,9 +40,10 @@ std::unique_ptr<Imported> Import(const std::string& text) {
   return r;
 }
 
-std::vector<std::string> Messages(const DiagnosticEngine& diags) {
+// Every diagnostic as "TCCnnnn line: message", consumed: the tests check the whole list.
+std::vector<std::string> Messages(testing::DiagCapture& diags) {
   std::vector<std::string> out;
-  for (const auto& d : diags.Sorted())
+  for (const auto& d : diags.TakeAll())
     out.push_back(FormatDiagCode(d.code) + " " + std::to_string(d.loc.line) + ": " + d.message);
   return out;
 }
@@ -302,7 +305,9 @@ TEST_CASE("not a task list", "[load][teaching]") {
   auto r = Import("flowName: capping\n");
   CHECK_FALSE(r->result);
   REQUIRE(r->diags.error_count() == 1);
-  CHECK(Messages(r->diags)[0].rfind("TCC0950 1:", 0) == 0);
+  std::vector<std::string> msgs = Messages(r->diags);
+  REQUIRE(msgs.size() == 1);
+  CHECK(msgs[0].rfind("TCC0950 1:", 0) == 0);
 }
 
 TEST_CASE("plugin names become tcc identifiers", "[load][teaching]") {

@@ -6,6 +6,8 @@
 
 #include "tcc/load/project_loader.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -16,7 +18,7 @@ const std::string kKitting = std::string(TCC_SOURCE_DIR) + "/examples/kitting/";
 
 TEST_CASE("kitting: the workflow reads ontology, layout, templates and world", "[load][anchor]") {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   load::LoadOptions options;
   std::optional<model::Project> project =
       load::LoadProject(kKitting + "workflow.yaml", options, sources, diags);
@@ -41,9 +43,9 @@ TEST_CASE("world files: malformed entries are located errors", "[load][anchor]")
          "tcc: 1\nperceived:\n  a: {type: rj45}\n  b: {type: x, pose: {position: [1, 2]}}\n"
          "  1c: {type: y, pose: {}}\n");
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::WorldModel> w = load::LoadWorldFile("w.yaml", {}, sources, diags, &fs);
   CHECK_FALSE(w);
   CHECK(diags.error_count() == 3);
-  for (const Diagnostic& d : diags.Sorted()) CHECK(d.loc.line > 0);
+  for (const Diagnostic& d : diags.TakeAll()) CHECK(d.loc.line > 0);
 }

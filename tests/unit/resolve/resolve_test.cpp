@@ -5,23 +5,19 @@
 #include "tcc/load/project_loader.h"
 #include "tcc/support/file_system.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
 
 struct Run {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project;
   model::ResolvedProgram program;
   bool checked = false;
 
-  bool Has(DiagCode c) const {
-    for (const auto& d : diags.Sorted()) {
-      if (d.code == c) return true;
-    }
-    return false;
-  }
   const model::ResolvedParam* Param(const std::string& instance, const std::string& name) const {
     for (const auto& i : program.instances) {
       if (i.path == instance) return i.Find(name);
@@ -84,7 +80,8 @@ workflow:
   auto r = Resolve(yaml);
   // speed is both given and bound (to a pose!): the explicit value wins, the binding is still
   // checked.
-  CHECK(r->Has(DiagCode::kBindingTypeMismatch));
+  r->diags.Expect(DiagCode::kBindingTypeMismatch, "speed");
+  r->diags.Expect(DiagCode::kSecondaryOverride, "'speed'");
   CHECK(r->Param("n", "speed")->source == "explicit");
   CHECK(r->Param("n", "speed")->value->s == Approx(0.2));
   CHECK(r->Param("n", "goal")->source == "flow:where");
@@ -118,12 +115,12 @@ TEST_CASE("resolution: a missing primary parameter is an error unless it is taug
       std::string(kSkill) +
       "\nparts: {a: {}}\ntasks:\n  t1: {type: hold, part: a, skill: s, params: {size: M4}}\n";
   auto r = Resolve(yaml);
-  CHECK(r->Has(DiagCode::kMissingPrimaryParam));
+  r->diags.Expect(DiagCode::kMissingPrimaryParam, "goal");
   std::string taught = yaml;
   taught.replace(taught.find("goal: {type: pose, set: primary}"), 32,
                  "goal: {type: pose, set: primary, teach: true}");
   auto r2 = Resolve(taught);
-  CHECK_FALSE(r2->Has(DiagCode::kMissingPrimaryParam));
+  r2->diags.ExpectNoMore();  // no kMissingPrimaryParam, nor anything else
   CHECK(r2->Param("t1", "goal")->state == model::ResolvedParam::State::kTaught);
 }
 
@@ -168,17 +165,17 @@ workflow:
 )";
   auto r = Resolve(yaml);
   CHECK_FALSE(r->checked);
-  CHECK(r->Has(DiagCode::kInitialNode));
-  CHECK(r->Has(DiagCode::kDecisionExits));
-  CHECK(r->Has(DiagCode::kFinalNodeExit));
-  CHECK(r->Has(DiagCode::kImplicitMerge));
+  r->diags.Expect(DiagCode::kInitialNode);
+  r->diags.Expect(DiagCode::kDecisionExits);
+  r->diags.Expect(DiagCode::kFinalNodeExit);
+  r->diags.Expect(DiagCode::kImplicitMerge);
+  r->diags.Expect(DiagCode::kUnreachableNode, "'i2'");
 }
 
 TEST_CASE("checks: the standard library is clean", "[resolve]") {
   auto r = Resolve("tcc: 1\nname: empty\n");
-  for (const auto& d : r->diags.Sorted()) INFO(d.message);
   CHECK(r->checked);
-  CHECK(r->diags.size() == 0);
+  r->diags.ExpectNoMore();
   CHECK(r->project->FindSkill("grasp_and_insert"));
   CHECK(r->project->FindProfile("ur"));
 }
