@@ -431,6 +431,13 @@ class ProgramWriter {
         if (n.outcome != "success") failures.insert(ids[n.name]);
       }
     }
+    // An outcome that no transition takes ends the skill on it, a failure (spec/runtime.md, as
+    // tcc-run does). Without a failure final state, one more id stands for that end: jumping to
+    // an id the loop neither runs nor stops at would spin forever.
+    if (!finals.empty() && failures.empty()) {
+      finals.insert(next);
+      failures.insert(next);
+    }
     std::string cond = "tcc_s != " + Join(Strings(finals), " and tcc_s != ");
     out_ += "  tcc_s = " + std::to_string(target(first)) + "\n";
     out_ += "  while " + (finals.empty() ? std::string("False") : cond) + ":\n";
