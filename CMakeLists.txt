@@ -17,6 +17,7 @@ option(TCC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(TCC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TCC_TESTS "Build the tests" ON)
 option(TCC_BENCH "Build the benchmark helpers (bench/)" ON)
+option(TCC_PCH "Precompile <Eigen/Geometry> once for the libraries, tools and unit tests" ON)
 
 if(TCC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -39,6 +40,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
+
+# lib/model's pose.h includes <Eigen/Geometry>, and most files include pose.h: parsing Eigen is
+# about 0.9 s of every such file's compile. One target precompiles it; the others reuse that
+# header (tcc_use_pch), so they must keep the same compile options (tcc_warnings, the build type).
+if(TCC_PCH)
+  add_library(tcc_pch OBJECT cmake/pch.cpp)
+  target_link_libraries(tcc_pch PRIVATE Eigen3::Eigen tcc_warnings)
+  target_precompile_headers(tcc_pch PRIVATE <Eigen/Geometry>)
+endif()
 
 add_subdirectory(lib/support)
 add_subdirectory(lib/model)

@@ -7,6 +7,9 @@ ifneq ($(CCACHE),)
   LAUNCHER := -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
 endif
 PY := /usr/bin/python3
+# ccache caches compiles that use the precompiled <Eigen/Geometry> (CMakeLists.txt, TCC_PCH)
+# only with this sloppiness; it replaces the one in ccache's own configuration.
+BUILD_ENV := CCACHE_SLOPPINESS=pch_defines,time_macros
 FUZZ_SECONDS ?= 180
 
 .PHONY: all setup build test demo golden-update sanitize fuzz bench format tidy clean
@@ -20,7 +23,7 @@ $(BUILD)/build.ninja:
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) $(CMAKE_FLAGS)
 
 build: $(BUILD)/build.ninja
-	@cmake --build $(BUILD) -j $(JOBS)
+	@$(BUILD_ENV) cmake --build $(BUILD) -j $(JOBS)
 
 # Everything through CTest; its summary line is the last thing printed.
 test: setup
@@ -37,7 +40,7 @@ golden-update: build
 
 sanitize: setup
 	@cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTCC_SANITIZE=ON -DTCC_BENCH=OFF $(LAUNCHER)
-	@cmake --build build-asan -j $(JOBS)
+	@$(BUILD_ENV) cmake --build build-asan -j $(JOBS)
 	@cd build-asan && TCC_SANITIZED=1 ASAN_OPTIONS=detect_leaks=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
@@ -45,7 +48,7 @@ sanitize: setup
 fuzz: setup
 	@cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTCC_FUZZ=ON -DTCC_TESTS=OFF \
 	  -DCMAKE_CXX_COMPILER=clang++-14 $(LAUNCHER)
-	@cmake --build build-fuzz -j $(JOBS)
+	@$(BUILD_ENV) cmake --build build-fuzz -j $(JOBS)
 	@tests/fuzz/run.sh build-fuzz/bin $(FUZZ_SECONDS)
 
 bench: setup

@@ -11,6 +11,7 @@ function(tcc_unit_test stage)
   target_link_libraries(tcc_${stage}_tests PRIVATE tcc::${stage} Catch2::Catch2 tcc_warnings)
   target_compile_definitions(tcc_${stage}_tests PRIVATE
     TCC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TCC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  tcc_use_pch(tcc_${stage}_tests)
   catch_discover_tests(tcc_${stage}_tests TEST_PREFIX "${stage}: ")
 endfunction()
 
