@@ -11,11 +11,13 @@ function(tcc_unit_test stage)
   target_link_libraries(tcc_${stage}_tests PRIVATE tcc::${stage} Catch2::Catch2 tcc_warnings)
   target_compile_definitions(tcc_${stage}_tests PRIVATE
     TCC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TCC_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+  tcc_use_pch(tcc_${stage}_tests)
   catch_discover_tests(tcc_${stage}_tests TEST_PREFIX "${stage}: ")
 endfunction()
 
 tcc_unit_test(support
   unit/support/diagnostic_engine_test.cpp
+  unit/support/diag_capture_test.cpp
   unit/support/render_test.cpp
   unit/support/strings_test.cpp
   unit/support/text_out_test.cpp)
@@ -62,8 +64,10 @@ tcc_unit_test(infer
 target_link_libraries(tcc_infer_tests PRIVATE tcc::load)
 tcc_unit_test(emit
   unit/emit/fuzzy_writer_test.cpp
-  unit/emit/teaching_writer_test.cpp)
-target_link_libraries(tcc_emit_tests PRIVATE tcc::load tcc::infer)
+  unit/emit/teaching_writer_test.cpp
+  unit/emit/urscript_writer_test.cpp)
+# The URScript test reads and resolves its program through the public load and resolve API.
+target_link_libraries(tcc_emit_tests PRIVATE tcc::load tcc::infer tcc::resolve)
 
 # End-to-end tests drive the built tcc binary through Python scripts (Debian's python3).
 set(TCC_PY /usr/bin/python3)
@@ -71,6 +75,9 @@ set(TCC_BIN $<TARGET_FILE:tcc>)
 # The setup installs every program the tests, scripts and Makefile call (issue 18).
 add_test(NAME "setup: every program called is installed by scripts/packages.txt" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/external_programs.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "errors: every case" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/run_error_cases.py --tcc ${TCC_BIN} --cases ${CMAKE_CURRENT_SOURCE_DIR}/errors)
+# Formatting is checked on the whole tree, so a clean clone of main is checked as a checkout is.
+add_test(NAME "format: every C++ file is clang-formatted" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_format.py --root ${PROJECT_SOURCE_DIR})
+set_tests_properties("format: every C++ file is clang-formatted" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "errors: every code documented and tested" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_codes.py --root ${PROJECT_SOURCE_DIR})
 # One test per golden entry, so a failure names its file and the entries run in parallel.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.txt)

@@ -20,7 +20,8 @@ void BundleReader::Top(const Node& root, Bundle* b) {
     return;
   }
   if (!version->is_scalar() || version->quoted || !model::ScalarToDouble(*version, &v) || v != 1) {
-    std::string shown = version->is_scalar() ? Quote(version->scalar) : WithArticle(version->KindName());
+    std::string shown =
+        version->is_scalar() ? Quote(version->scalar) : WithArticle(version->KindName());
     r_.Report(DiagCode::kBundleVersion, *version,
               "bundle format version " + shown + " is not supported; tcc-run reads version 1");
     return;
@@ -204,7 +205,8 @@ bool BundleReader::TypeOf(const Node& type_node, const Node* unit_node, model::T
   model::ValueKind kind;
   if (!model::ParseValueKind(name, &kind)) {
     r_.Report(r_.style().invalid, type_node,
-              "unknown value type " + Quote(name) + "; one of scalar, vec3, pose, rotation, int, bool, string");
+              "unknown value type " + Quote(name) +
+                  "; one of scalar, vec3, pose, rotation, int, bool, string");
     return false;
   }
   model::Type t{kind, {}, false};
@@ -217,11 +219,13 @@ bool BundleReader::TypeOf(const Node& type_node, const Node* unit_node, model::T
       r_.Report(r_.style().invalid, *unit_node, "unknown unit " + Quote(unit));
       return false;
     }
-    if (std::abs(scale - 1) > 1e-12 && kind != model::ValueKind::kScalar && kind != model::ValueKind::kVec3) {
+    if (std::abs(scale - 1) > 1e-12 && kind != model::ValueKind::kScalar &&
+        kind != model::ValueKind::kVec3) {
       r_.Report(r_.style().invalid, *unit_node, "a " + name + " has no unit");
     } else if (std::abs(scale - 1) > 1e-12) {
       r_.Report(r_.style().invalid, *unit_node,
-                "bundle values are SI; write " + Quote(model::SiUnitSymbol(t.dim)) + ", not " + Quote(unit));
+                "bundle values are SI; write " + Quote(model::SiUnitSymbol(t.dim)) + ", not " +
+                    Quote(unit));
       return false;
     }
   }
@@ -366,8 +370,10 @@ bool BundleReader::Param(const Node& n, runtime::Param* p) const {
   good &= type && TypeOf(*type, o.Get("unit"), &p->type);
   if (const Node* v = o.Get("unit")) r_.String(*v, &p->unit);
   if (const Node* v = o.Get("set")) {
-    if (r_.String(*v, &p->set) && p->set != "primary" && p->set != "secondary" && p->set != "internal") {
-      r_.Report(r_.style().invalid, *v, "unknown parameter set " + Quote(p->set) + "; one of primary, secondary, internal");
+    if (r_.String(*v, &p->set) && p->set != "primary" && p->set != "secondary" &&
+        p->set != "internal") {
+      r_.Report(r_.style().invalid, *v,
+                "unknown parameter set " + Quote(p->set) + "; one of primary, secondary, internal");
     }
   }
   if (const Node* v = o.Get("source")) r_.String(*v, &p->source);
@@ -408,15 +414,18 @@ void BundleReader::Workflow(const Node& n, runtime::Workflow* w) const {
 }
 
 void BundleReader::WorkflowNode(const Node& n, runtime::WorkflowNode* w) const {
-  ObjReader o(r_, n, {"name", "kind", "task", "condition", "outcome", "next", "then", "else", "on"});
+  ObjReader o(r_, n,
+              {"name", "kind", "task", "condition", "outcome", "next", "then", "else", "on"});
   if (!o.ok()) return;
   w->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &w->name);
   if (const Node* v = o.Required("kind")) {
     std::string kind;
     static const std::pair<const char*, runtime::WorkflowNode::Kind> kKinds[] = {
-        {"initial", WorkflowNode::Kind::kInitial},   {"task", WorkflowNode::Kind::kTask},
-        {"decision", WorkflowNode::Kind::kDecision}, {"merge", WorkflowNode::Kind::kMerge},
+        {"initial", WorkflowNode::Kind::kInitial},
+        {"task", WorkflowNode::Kind::kTask},
+        {"decision", WorkflowNode::Kind::kDecision},
+        {"merge", WorkflowNode::Kind::kMerge},
         {"final", WorkflowNode::Kind::kFinal}};
     bool found = false;
     if (r_.String(*v, &kind)) {
@@ -427,8 +436,9 @@ void BundleReader::WorkflowNode(const Node& n, runtime::WorkflowNode* w) const {
         }
       }
       if (!found) {
-        r_.Report(r_.style().invalid, *v,
-                  "unknown node kind " + Quote(kind) + "; one of initial, task, decision, merge, final");
+        r_.Report(
+            r_.style().invalid, *v,
+            "unknown node kind " + Quote(kind) + "; one of initial, task, decision, merge, final");
       }
     }
   }

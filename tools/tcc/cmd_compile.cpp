@@ -2,13 +2,36 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tcc/pipeline/compile.h"
 
 #include "commands.h"
-#include "tcc/pipeline/compile.h"
 
 namespace tcc::tool {
 
 namespace {
+// The stages --stop-after accepts: CLI11 rejects any other value, listing these names.
+const std::vector<std::pair<std::string, pipeline::StopAfter>> kStopStages = {
+    {"load", pipeline::StopAfter::kLoad},
+    {"check", pipeline::StopAfter::kCheck},
+    {"resolve", pipeline::StopAfter::kResolve}};
+
+pipeline::StopAfter StopStage(const std::string& name) {
+  for (const auto& [stage_name, stage] : kStopStages) {
+    if (stage_name == name) return stage;
+  }
+  return pipeline::StopAfter::kNone;  // the option was not given
+}
+
+std::vector<std::string> StopStageNames() {
+  std::vector<std::string> names;
+  for (const auto& stage : kStopStages) names.push_back(stage.first);
+  return names;
+}
+
 struct CompileCommandOptions {
   std::string file;
   std::string output = "out";
@@ -25,15 +48,17 @@ int RunCompileCommand(const CompileCommandOptions& o) {
   if (!ConfigureEngine(o.diag, diags)) return kExitUsage;
   pipeline::CompileOptions options;
   options.output_dir = o.output;
-  options.stop_after = o.stop_after;
+  options.stop_after = StopStage(o.stop_after);
   options.profile = o.profile;
   options.world = o.world;
   options.load.load_prelude = !o.no_std;
   std::stringstream list(o.emit);
   for (std::string item; std::getline(list, item, ',');) {
     if (item.empty()) continue;
-    if (item != "bundle" && item != "urscript" && item != "dot" && item != "gltf" && item != "report") {
-      std::cerr << "tcc: error: --emit: unknown output '" << item << "' (bundle, urscript, dot, gltf, report)\n";
+    if (item != "bundle" && item != "urscript" && item != "dot" && item != "gltf" &&
+        item != "report") {
+      std::cerr << "tcc: error: --emit: unknown output '" << item
+                << "' (bundle, urscript, dot, gltf, report)\n";
       return kExitUsage;
     }
     options.emit.insert(item);
@@ -65,12 +90,16 @@ void RegisterCompile(CLI::App& app, Commands& commands) {
       "  DIR/graphs/*.dot   liaison and precedence graphs, the workflow, every composed skill\n"
       "  DIR/scene.glb      a glTF 2.0 scene of the parts, start layout and assembled\n"
       "  DIR/report.html    one self-contained report: sequence, schedule, parameters, graphs\n"
-      "Outputs are written to temporary files and renamed; nothing is written when there are errors.");
+      "Outputs are written to temporary files and renamed; nothing is written when there are "
+      "errors.");
   cmd->add_option("file", o->file, "workflow file")->required();
   cmd->add_option("-o,--output", o->output, "output folder (created if needed; default: out)");
-  cmd->add_option("--emit", o->emit, "comma-separated outputs to write: bundle,urscript,dot,gltf,report (default: all)");
-  cmd->add_option("--stop-after", o->stop_after, "stop after a stage and write nothing: load, check, resolve")
-      ->check(CLI::IsMember({"load", "check", "resolve"}));
+  cmd->add_option(
+      "--emit", o->emit,
+      "comma-separated outputs to write: bundle,urscript,dot,gltf,report (default: all)");
+  cmd->add_option("--stop-after", o->stop_after,
+                  "stop after a stage and write nothing: load, check, resolve")
+      ->check(CLI::IsMember(StopStageNames()));
   cmd->add_option("--profile", o->profile, "controller profile (default: the cell's)");
   cmd->add_option("--world", o->world,
                   "world file the part templates are anchored to (default: the workflow's world:)");

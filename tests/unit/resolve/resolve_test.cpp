@@ -5,23 +5,19 @@
 #include "tcc/load/project_loader.h"
 #include "tcc/support/file_system.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
 
 struct Run {
   SourceManager sm;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project;
   model::ResolvedProgram program;
   bool checked = false;
 
-  bool Has(DiagCode c) const {
-    for (const auto& d : diags.Sorted()) {
-      if (d.code == c) return true;
-    }
-    return false;
-  }
   const model::ResolvedParam* Param(const std::string& instance, const std::string& name) const {
     for (const auto& i : program.instances) {
       if (i.path == instance) return i.Find(name);
@@ -30,7 +26,8 @@ struct Run {
   }
 };
 
-std::unique_ptr<Run> Resolve(const std::string& yaml, std::map<std::string, model::TaskContext> contexts = {}) {
+std::unique_ptr<Run> Resolve(const std::string& yaml,
+                             std::map<std::string, model::TaskContext> contexts = {}) {
   auto r = std::make_unique<Run>();
   InMemoryFileSystem fs;
   fs.Add("w.yaml", yaml);
@@ -81,8 +78,10 @@ workflow:
     end: {kind: final}
 )";
   auto r = Resolve(yaml);
-  // speed is both given and bound (to a pose!): the explicit value wins, the binding is still checked.
-  CHECK(r->Has(DiagCode::kBindingTypeMismatch));
+  // speed is both given and bound (to a pose!): the explicit value wins, the binding is still
+  // checked.
+  r->diags.Expect(DiagCode::kBindingTypeMismatch, "speed");
+  r->diags.Expect(DiagCode::kSecondaryOverride, "'speed'");
   CHECK(r->Param("n", "speed")->source == "explicit");
   CHECK(r->Param("n", "speed")->value->s == Approx(0.2));
   CHECK(r->Param("n", "goal")->source == "flow:where");
@@ -100,8 +99,10 @@ tasks:
 )";
   model::TaskContext ctx;
   ctx.skill = "s";
-  ctx.symbols["target"] = model::ContextValue{model::Value::MakePose(model::Pose{}), "cad:a.json#features/top"};
-  ctx.skill_params.push_back(model::Argument{"goal", model::ExprText{"target", {}, std::nullopt, false}, {}});
+  ctx.symbols["target"] =
+      model::ContextValue{model::Value::MakePose(model::Pose{}), "cad:a.json#features/top"};
+  ctx.skill_params.push_back(
+      model::Argument{"goal", model::ExprText{"target", {}, std::nullopt, false}, {}});
   auto r = Resolve(yaml, {{"t1", ctx}});
   CHECK_FALSE(r->diags.has_errors());
   CHECK(r->Param("t1", "torque")->source == "table:iso_metric_screws M6");
@@ -110,13 +111,16 @@ tasks:
 }
 
 TEST_CASE("resolution: a missing primary parameter is an error unless it is taught", "[resolve]") {
-  std::string yaml = std::string(kSkill) + "\nparts: {a: {}}\ntasks:\n  t1: {type: hold, part: a, skill: s, params: {size: M4}}\n";
+  std::string yaml =
+      std::string(kSkill) +
+      "\nparts: {a: {}}\ntasks:\n  t1: {type: hold, part: a, skill: s, params: {size: M4}}\n";
   auto r = Resolve(yaml);
-  CHECK(r->Has(DiagCode::kMissingPrimaryParam));
+  r->diags.Expect(DiagCode::kMissingPrimaryParam, "goal");
   std::string taught = yaml;
-  taught.replace(taught.find("goal: {type: pose, set: primary}"), 32, "goal: {type: pose, set: primary, teach: true}");
+  taught.replace(taught.find("goal: {type: pose, set: primary}"), 32,
+                 "goal: {type: pose, set: primary, teach: true}");
   auto r2 = Resolve(taught);
-  CHECK_FALSE(r2->Has(DiagCode::kMissingPrimaryParam));
+  r2->diags.ExpectNoMore();  // no kMissingPrimaryParam, nor anything else
   CHECK(r2->Param("t1", "goal")->state == model::ResolvedParam::State::kTaught);
 }
 
@@ -161,17 +165,17 @@ workflow:
 )";
   auto r = Resolve(yaml);
   CHECK_FALSE(r->checked);
-  CHECK(r->Has(DiagCode::kInitialNode));
-  CHECK(r->Has(DiagCode::kDecisionExits));
-  CHECK(r->Has(DiagCode::kFinalNodeExit));
-  CHECK(r->Has(DiagCode::kImplicitMerge));
+  r->diags.Expect(DiagCode::kInitialNode);
+  r->diags.Expect(DiagCode::kDecisionExits);
+  r->diags.Expect(DiagCode::kFinalNodeExit);
+  r->diags.Expect(DiagCode::kImplicitMerge);
+  r->diags.Expect(DiagCode::kUnreachableNode, "'i2'");
 }
 
 TEST_CASE("checks: the standard library is clean", "[resolve]") {
   auto r = Resolve("tcc: 1\nname: empty\n");
-  for (const auto& d : r->diags.Sorted()) INFO(d.message);
   CHECK(r->checked);
-  CHECK(r->diags.size() == 0);
+  r->diags.ExpectNoMore();
   CHECK(r->project->FindSkill("grasp_and_insert"));
   CHECK(r->project->FindProfile("ur"));
 }
