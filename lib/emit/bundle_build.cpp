@@ -18,20 +18,6 @@ namespace {
 using bundle::BValue;
 using model::Value;
 
-BValue Constant(const Value& v) {
-  BValue b;
-  b.type = v.type;
-  b.constant = v;
-  return b;
-}
-
-BValue Residual(const model::Type& type, std::string text) {
-  BValue b;
-  b.type = type;
-  b.expr_text = std::move(text);
-  return b;
-}
-
 // The unit a parameter is written with: SI, for quantities and vectors only.
 std::string UnitOf(const model::Type& t) {
   if (t.kind != model::ValueKind::kScalar && t.kind != model::ValueKind::kVec3) return "";
@@ -57,10 +43,11 @@ bundle::Param TaskParam(const model::ResolvedParam& p, const std::set<std::strin
   out.unit = UnitOf(p.type);
   switch (p.state) {
     case model::ResolvedParam::State::kValue:
-      if (p.value) out.value = Constant(*p.value);
+      if (p.value) out.value = BValue::Constant(*p.value);
       break;
     case model::ResolvedParam::State::kRuntime:
-      if (!p.output) out.value = Residual(p.type, p.expr);  // an output is written by its skill
+      if (!p.output)
+        out.value = BValue::Expression(p.type, p.expr);  // an output is written by its skill
       break;
     case model::ResolvedParam::State::kTaught:
       out.teach = true;
@@ -201,7 +188,7 @@ BuiltBundle BuildBundle(const BundleInput& in) {
     p.name = f.path;
     p.type = f.type;
     p.unit = UnitOf(f.type);
-    if (f.value && !f.runtime) p.value = Constant(*f.value);
+    if (f.value && !f.runtime) p.value = BValue::Constant(*f.value);
     flow_names.insert(f.path);
   }
 

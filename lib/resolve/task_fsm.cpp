@@ -37,34 +37,21 @@ class Symbols {
   std::map<std::string, model::Symbol> map_;
 };
 
-BValue Constant(const Value& v) {
-  BValue b;
-  b.type = v.type;
-  b.constant = v;
-  return b;
-}
-
-BValue Residual(const model::Type& type, std::string text) {
-  BValue b;
-  b.type = type;
-  b.expr_text = std::move(text);
-  return b;
-}
-
 // An expression's value for the bundle: a folded constant, or the residual expression; neither
 // (written as null) after an error.
 BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Symbols& symbols,
                    model::Dialect dialect, DiagnosticEngine& diags, const std::string& what) {
   if (text.literal) {
     Value c;
-    if (model::CoerceValue(*text.literal, want, dialect, &c)) return Constant(c);
-    return Constant(*text.literal);
+    if (model::CoerceValue(*text.literal, want, dialect, &c)) return BValue::Constant(c);
+    return BValue::Constant(*text.literal);
   }
   if (want.kind == model::ValueKind::kString) {
     // A string parameter takes text as is, unless it names a string symbol.
     const model::Symbol* s =
         IsIdentifier(text.text) && !text.quoted ? symbols.Lookup()(text.text) : nullptr;
-    if (!s || s->type.kind != model::ValueKind::kString) return Constant(Value::String(text.text));
+    if (!s || s->type.kind != model::ValueKind::kString)
+      return BValue::Constant(Value::String(text.text));
   }
   std::unique_ptr<model::Expr> e = model::ParsedExpr(text, diags);
   if (!e) return BValue{};
@@ -74,13 +61,13 @@ BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const S
   if (!model::CheckExpr(*e, text, symbols.Lookup(), o, diags)) return BValue{};
   std::optional<Value> v = model::FoldExpr(e, symbols.Lookup(), dialect);
   Value c;
-  if (v && model::CoerceValue(*v, want, dialect, &c)) return Constant(c);
+  if (v && model::CoerceValue(*v, want, dialect, &c)) return BValue::Constant(c);
   if (v) {
     diags.Report(DiagCode::kExprTypeMismatch, text.loc,
                  what + " must be " + WithArticle(want.ToString()));
     return BValue{};
   }
-  return Residual(model::Type{want.kind, {}, false}, e->ToString());
+  return BValue::Expression(model::Type{want.kind, {}, false}, e->ToString());
 }
 
 // Symbols of a task instance: its resolved parameters (values; run-time ones as run-time).
@@ -300,7 +287,7 @@ class TaskFsmBuilder {
       BValue v;
       if (p.output) {
         // The instance parameter the skill writes its result into.
-        v = Constant(Value::String(given ? given->value.text : p.name));
+        v = BValue::Constant(Value::String(given ? given->value.text : p.name));
       } else if (given) {
         v = ValueOrExpr(given->value, p.type, symbols_, dialect_, diags_,
                         "argument " + Quote(p.name) + " of state " + Quote(n.name));
@@ -354,15 +341,15 @@ class TaskFsmBuilder {
           model::CheckOptions o;
           model::CheckExpr(*e, a.value, config_symbols.Lookup(), o, quiet);
           if (auto val = model::FoldExpr(e, config_symbols.Lookup(), model::Dialect::kTcc)) {
-            v = Constant(*val);
+            v = BValue::Constant(*val);
           } else {
-            v = Residual(model::Type{e->type.kind, {}, false}, e->ToString());
+            v = BValue::Expression(model::Type{e->type.kind, {}, false}, e->ToString());
           }
         }
       }
       if (a.name == "expr" && out.kind == bundle::Monitor::Kind::kCondition) {
-        out.condition = Residual(model::Type{model::ValueKind::kBool, {}, false},
-                                 v.constant ? a.value.text : v.expr_text);
+        out.condition = BValue::Expression(model::Type{model::ValueKind::kBool, {}, false},
+                                           v.constant ? a.value.text : v.expr_text);
         continue;
       }
       if (!SetMonitorField(a.name, v, &out)) {

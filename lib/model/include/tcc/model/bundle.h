@@ -36,6 +36,19 @@ struct BValue {
   SourceLoc loc;
 
   bool is_expr() const { return !constant.has_value(); }
+
+  static BValue Constant(const model::Value& v) {
+    BValue b;
+    b.type = v.type;
+    b.constant = v;
+    return b;
+  }
+  static BValue Expression(const model::Type& type, std::string text) {
+    BValue b;
+    b.type = type;
+    b.expr_text = std::move(text);
+    return b;
+  }
 };
 
 using Config = std::map<std::string, BValue>;
