@@ -363,11 +363,7 @@ std::optional<model::WorldModel> LoadWorldFile(const std::string& path, const So
   std::optional<Node> root = ParseYaml(sources, file, diags);
   if (!root) return std::nullopt;
   if (root->is_null()) {
-    SourceLoc loc;
-    loc.file = file;
-    loc.line = 1;
-    loc.column = 1;
-    diags.Report(DiagCode::kEmptyDocument, loc,
+    diags.Report(DiagCode::kEmptyDocument, SourceLoc{file, 1, 1, 0, ""},
                  "the world file is empty; it starts with 'tcc: 1' and lists 'perceived:' parts");
     return std::nullopt;
   }

@@ -116,11 +116,7 @@ bool ReadWorkflowFile(LoaderState& s, FileId file, bool is_entry) {
   std::optional<Node> root = ParseYaml(s.sources, file, diags);
   if (!root) return false;
   if (root->is_null()) {
-    SourceLoc loc;
-    loc.file = file;
-    loc.line = 1;
-    loc.column = 1;
-    diags.Report(DiagCode::kEmptyDocument, loc,
+    diags.Report(DiagCode::kEmptyDocument, SourceLoc{file, 1, 1, 0, ""},
                  "the file is empty; a tcc file starts with 'tcc: 1'");
     return false;
   }
