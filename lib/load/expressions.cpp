@@ -26,7 +26,7 @@ void Parse(std::vector<model::ParamDecl>& params) {
   for (model::ParamDecl& p : params) Parse(p.default_value);
 }
 
-void Parse(model::Skill& skill) {
+void ParseSkill(model::Skill& skill) {
   Parse(skill.params);
   for (model::ModelInstance& m : skill.models) {
     Parse(m.pose);
@@ -59,10 +59,8 @@ void ParseExpressions(model::Project& project) {
     Parse(a.params);
     for (model::MonitorDecl& m : a.monitors) Parse(m.args);
   }
-  for (model::Skill& s : project.skills) Parse(s);
-  for (model::ModelMaster& m : project.masters) {
-    for (model::MasterFrame& f : m.frames) Parse(f.value);
-  }
+  for (model::Skill& s : project.skills) ParseSkill(s);
+  for (model::ModelMaster& m : project.masters) ParseExpressions(m);
   for (model::SelectionRule& r : project.selection) {
     for (model::SkillCandidate& c : r.candidates) {
       Parse(c.when);
@@ -72,6 +70,12 @@ void ParseExpressions(model::Project& project) {
   }
   if (project.workflow) Parse(*project.workflow);
   for (model::Workflow& w : project.workflows) Parse(w);
+}
+
+void ParseExpressions(model::Skill& skill) { ParseSkill(skill); }
+
+void ParseExpressions(model::ModelMaster& master) {
+  for (model::MasterFrame& f : master.frames) Parse(f.value);
 }
 
 }  // namespace tcc::load

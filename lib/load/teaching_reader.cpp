@@ -4,6 +4,7 @@
 #include <cctype>
 #include <map>
 
+#include "tcc/load/expressions.h"
 #include "tcc/support/strings.h"
 
 #include "teaching_internal.h"
@@ -240,6 +241,8 @@ std::optional<TeachingImport> ReadTeachingTasks(const Node& root,
     out.tasks.push_back(TeachingTask{ctx.skill.name, ctx.format, ctx.skill.loc});
     out.skills.push_back(std::move(ctx.skill));
   }
+  for (model::Skill& s : out.skills) ParseExpressions(s);
+  for (model::ModelMaster& m : out.masters) ParseExpressions(m);
   return out;
 }
 

@@ -380,7 +380,14 @@ void ParseInto(ExprText* text) {
 }
 
 std::unique_ptr<Expr> ParsedExpr(const ExprText& text, DiagnosticEngine& diags) {
-  if (!text.parsed) return ParseExpr(text, diags);  // not from lib/load: tests, the runner
+  if (!text.parsed) {
+    // Every text a stage reads comes from lib/load (load::ParseExpressions); one that did not
+    // is a tcc bug, reported rather than parsed here.
+    diags.Report(DiagCode::kExprSyntax, text.loc,
+                 "internal error: expression " + Quote(text.text) +
+                     " was not parsed when it was loaded (a tcc bug; please report it)");
+    return nullptr;
+  }
   if (text.parsed->tree) return text.parsed->tree->Clone();
   for (const Diagnostic& d : text.parsed->errors) {
     Diagnostic& again = diags.Report(d.severity, d.code, d.loc, d.message);

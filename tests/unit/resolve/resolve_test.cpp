@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "tcc/load/project_loader.h"
+#include "tcc/model/expr_lang.h"
 #include "tcc/support/file_system.h"
 
 #include "../diag_capture.h"
@@ -103,6 +104,7 @@ tasks:
       model::ContextValue{model::Value::MakePose(model::Pose{}), "cad:a.json#features/top"};
   ctx.skill_params.push_back(
       model::Argument{"goal", model::ExprText{"target", {}, std::nullopt, false}, {}});
+  model::ParseInto(&ctx.skill_params.back().value);  // as lib/load does for every text
   auto r = Resolve(yaml, {{"t1", ctx}});
   CHECK_FALSE(r->diags.has_errors());
   CHECK(r->Param("t1", "torque")->source == "table:iso_metric_screws M6");

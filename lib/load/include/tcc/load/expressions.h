@@ -9,5 +9,8 @@ namespace tcc::load {
 /// or the parser's diagnostics, which the stage that uses the expression reports (whether a
 /// text is an expression at all depends on the parameter it is given to).
 void ParseExpressions(model::Project& project);
+/// The same for a skill and a model master read on their own (a teachingPlugin import).
+void ParseExpressions(model::Skill& skill);
+void ParseExpressions(model::ModelMaster& master);
 
 }  // namespace tcc::load

@@ -26,8 +26,8 @@ enum class Dialect { kTcc, kTeaching };
 std::unique_ptr<Expr> ParseExpr(const ExprText& text, DiagnosticEngine& diags);
 
 /// The tree lib/load parsed for \p text (a copy each stage may type and fold), or nullptr after
-/// reporting the syntax errors the parser found. Texts load did not parse (tests, the runner's
-/// own) are parsed here.
+/// reporting the syntax errors the parser found. Stages never parse: a text load did not parse
+/// is reported as a tcc bug (TCC0901) and yields nullptr.
 std::unique_ptr<Expr> ParsedExpr(const ExprText& text, DiagnosticEngine& diags);
 
 /// Parses \p text into text.parsed, keeping the parser's diagnostics (lib/load calls this once
