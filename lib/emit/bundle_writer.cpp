@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "tcc/emit/values.h"
-#include "tcc/model/expr_lang.h"
 
 namespace tcc::emit {
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <set>
 
-#include "tcc/model/expr_lang.h"
+#include "tcc/model/bundle.h"
 #include "tcc/support/strings.h"
 
 namespace tcc::emit {
@@ -349,86 +349,51 @@ class ProgramWriter {
     return "";
   }
 
-  std::string Config(const model::TaskInstance& inst, const model::Skill& skill,
-                     const model::SkillNode& n, const model::ParamDecl& param, bool* ok) {
-    const model::Argument* arg = nullptr;
-    for (const auto& a : n.args) {
-      if (a.name == param.name) arg = &a;
-    }
-    const model::ExprText* text =
-        arg ? &arg->value : (param.default_value ? &*param.default_value : nullptr);
-    if (!text) return "0";
-    if (text->literal) return Literal(*text->literal);
-    if (param.type.kind == model::ValueKind::kString &&
-        (text->quoted || !IsIdentifier(text->text) || !inst.Find(text->text))) {
-      return Literal(Value::String(text->text));
-    }
-    DiagnosticEngine quiet;  // checked before
-    auto e = model::ParsedExpr(*text, quiet);
-    if (!e) return "0";
-    std::map<std::string, model::Symbol> symbols;
-    for (const auto& p : inst.params) {
-      model::Symbol s{p.type, std::nullopt, true, "parameter"};
-      if (p.state == model::ResolvedParam::State::kValue && p.value) {
-        s.value = p.value;
-        s.runtime = false;
-      }
-      symbols[p.name] = s;
-    }
-    model::SymbolLookup lookup = [&](std::string_view name) -> const model::Symbol* {
-      auto it = symbols.find(std::string(name));
-      return it == symbols.end() ? nullptr : &it->second;
-    };
-    model::Dialect dialect =
-        skill.teaching_dialect ? model::Dialect::kTeaching : model::Dialect::kTcc;
-    model::CheckOptions o;
-    o.dialect = dialect;
-    if (!model::CheckExpr(*e, *text, lookup, o, quiet)) return "0";
-    if (std::optional<Value> v = model::FoldExpr(e, lookup, dialect)) {
-      Value c;
-      if (model::CoerceValue(*v, param.type, dialect, &c)) return Literal(c);
-      return Literal(*v);
-    }
-    ExprToUr translate([&](const std::string& name) { return ParamText(inst, name); });
-    std::string t = translate(*e);
+  // A state's configuration value as URScript: its constant, or its checked residual
+  // expression (lib/resolve, task_fsm.cpp) translated; *ok turns false when that has no form.
+  std::string Config(const model::TaskInstance& inst, const bundle::State& state,
+                     const std::string& name, bool* ok) {
+    auto it = state.config.find(name);
+    if (it == state.config.end()) return "0";  // configured by a transition, or not at all
+    const bundle::BValue& v = it->second;
+    if (v.constant) return Literal(*v.constant);
+    if (!v.expr) return "0";  // reported when the program was resolved
+    ExprToUr translate([&](const std::string& n) { return ParamText(inst, n); });
+    std::string t = translate(*v.expr);
     if (t.empty()) *ok = false;
     return t.empty() ? "0" : t;
   }
 
+  // The atomic skill or command a state runs.
+  static std::string CallName(const bundle::State& s) {
+    switch (s.kind) {
+      case bundle::State::Kind::kSkill:
+        return s.skill;
+      case bundle::State::Kind::kDialog:
+        return "wait_user";
+      case bundle::State::Kind::kCommand:
+        return s.command;
+      default:
+        return "";
+    }
+  }
+
   void Task(const model::TaskInstance& inst) {
-    const model::Skill* skill = in_.project->FindSkill(inst.skill);
     out_ += "  textmsg(\"tcc: " + inst.path + " (" + inst.skill + ")\")\n";
-    if (!skill) return;
+    if (!inst.fsm) return;
+    const bundle::Fsm& fsm = *inst.fsm;
     std::map<std::string, int> ids;
     int next = 1;
-    for (const auto& n : skill->nodes) {
-      if (n.kind != model::SkillNode::Kind::kInitial && n.kind != model::SkillNode::Kind::kMerge)
-        ids[n.name] = next++;
-    }
-    auto target = [&](std::string name) {
-      for (int guard = 0; guard < 64; ++guard) {
-        const model::SkillNode* n = skill->FindNode(name);
-        if (!n || (n->kind != model::SkillNode::Kind::kInitial &&
-                   n->kind != model::SkillNode::Kind::kMerge))
-          break;
-        for (const auto& t : skill->transitions) {
-          if (t.from == name) {
-            name = t.to;
-            break;
-          }
-        }
-      }
-      return ids.count(name) ? ids[name] : 0;
+    for (const bundle::State& s : fsm.states) ids[s.name] = next++;
+    auto target = [&](const std::string& name) {
+      auto it = ids.find(name);
+      return it == ids.end() ? 0 : it->second;
     };
-    std::string first = skill->nodes.empty() ? "" : skill->nodes.front().name;
-    for (const auto& n : skill->nodes) {
-      if (n.kind == model::SkillNode::Kind::kInitial) first = n.name;
-    }
     std::set<int> finals, failures;
-    for (const auto& n : skill->nodes) {
-      if (n.kind == model::SkillNode::Kind::kFinal) {
-        finals.insert(ids[n.name]);
-        if (n.outcome != "success") failures.insert(ids[n.name]);
+    for (const bundle::State& s : fsm.states) {
+      if (s.kind == bundle::State::Kind::kFinal) {
+        finals.insert(ids[s.name]);
+        if (s.outcome != "success") failures.insert(ids[s.name]);
       }
     }
     // An outcome that no transition takes ends the skill on it, a failure (spec/runtime.md, as
@@ -439,42 +404,37 @@ class ProgramWriter {
       failures.insert(next);
     }
     std::string cond = "tcc_s != " + Join(Strings(finals), " and tcc_s != ");
-    out_ += "  tcc_s = " + std::to_string(target(first)) + "\n";
+    out_ += "  tcc_s = " + std::to_string(target(fsm.initial)) + "\n";
     out_ += "  while " + (finals.empty() ? std::string("False") : cond) + ":\n";
     bool first_branch = true;
-    for (const auto& n : skill->nodes) {
-      if (n.kind != model::SkillNode::Kind::kCall && n.kind != model::SkillNode::Kind::kDecision)
-        continue;
+    for (const bundle::State& s : fsm.states) {
+      if (s.kind == bundle::State::Kind::kFinal || s.kind == bundle::State::Kind::kBlock) continue;
       out_ += std::string(first_branch ? "    if" : "    elif") +
-              " tcc_s == " + std::to_string(ids[n.name]) + ":\n";
+              " tcc_s == " + std::to_string(ids[s.name]) + ":\n";
       first_branch = false;
-      out_ += "      # " + n.name + (n.call.empty() ? "" : " (" + n.call + ")") + "\n";
-      if (n.kind == model::SkillNode::Kind::kDecision) {
-        int t = 0, f = 0;
-        for (const auto& tr : skill->transitions) {
-          if (tr.from != n.name) continue;
-          (tr.on == "false" ? f : t) = target(tr.to);
-        }
-        out_ += "      tcc_s = " + std::to_string(f) +
-                "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(t) + "\n      end\n";
+      std::string call = CallName(s);
+      out_ += "      # " + s.name + (call.empty() ? "" : " (" + call + ")") + "\n";
+      if (s.kind == bundle::State::Kind::kDecision) {
+        // The decision follows the outcome of the state before it.
+        out_ += "      tcc_s = " + std::to_string(target(s.otherwise)) +
+                "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(target(s.then)) +
+                "\n      end\n";
         continue;
       }
-      Call(inst, *skill, n);
-      const model::AtomicSkill* atomic = in_.project->FindAtomicSkill(n.call);
+      Call(inst, s, call);
+      const model::AtomicSkill* atomic = in_.project->FindAtomicSkill(call);
       std::vector<std::string> events = atomic ? atomic->events : std::vector<std::string>{"done"};
       out_ += "      tcc_s = " + std::to_string(failures.empty() ? 0 : *failures.begin()) + "\n";
-      for (const auto& tr : skill->transitions) {
-        if (tr.from != n.name) continue;
-        std::string on = tr.on.empty() ? events.front() : tr.on;
-        auto idx = std::find(events.begin(), events.end(), on);
+      for (const bundle::Transition& tr : fsm.transitions) {
+        if (tr.from != s.name) continue;
+        auto idx = std::find(events.begin(), events.end(), tr.on);
         if (idx == events.end()) continue;
         out_ += "      if tcc_r == " + std::to_string(idx - events.begin()) + ":\n";
-        for (const auto& c : tr.calls) {
-          if (c.call == "gripper") {
-            bool close = false;
-            for (const auto& a : c.args) close |= a.name == "action" && a.value.text == "close";
-            out_ += std::string("        tcc_gripper(") + (close ? "True" : "False") + ")\n";
-          }
+        for (const bundle::Call& c : tr.calls) {
+          if (c.call != "gripper") continue;
+          auto action = c.args.find("action");
+          bool close = action != c.args.end() && action->second.text == "close";
+          out_ += std::string("        tcc_gripper(") + (close ? "True" : "False") + ")\n";
         }
         out_ += "        tcc_s = " + std::to_string(target(tr.to)) + "\n      end\n";
       }
@@ -494,17 +454,14 @@ class ProgramWriter {
     return v;
   }
 
-  void Call(const model::TaskInstance& inst, const model::Skill& skill, const model::SkillNode& n) {
-    const model::AtomicSkill* a = in_.project->FindAtomicSkill(n.call);
+  void Call(const model::TaskInstance& inst, const bundle::State& s, const std::string& name) {
+    const model::AtomicSkill* a = in_.project->FindAtomicSkill(name);
     if (!a) {
-      out_ += "      tcc_r = tcc_unsupported(\"command " + n.call + "\")\n";
+      out_ += "      tcc_r = tcc_unsupported(\"command " + name + "\")\n";
       return;
     }
     bool ok = true;
-    auto c = [&](const char* name) {
-      const model::ParamDecl* p = a->FindParam(name);
-      return p ? Config(inst, skill, n, *p, &ok) : std::string("0");
-    };
+    auto c = [&](const char* param) { return Config(inst, s, param, &ok); };
     std::string call;
     if (a->name == "move_cartesian")
       call = "tcc_move(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " +
@@ -526,21 +483,21 @@ class ProgramWriter {
     else if (a->name == "tool_change")
       call = "tcc_tool_change(" + c("station") + ")";
     else if (a->name == "wait_user")
-      call = "tcc_ask(" + c("message") + ")";
+      call = "tcc_ask(" + Literal(Value::String(s.dialog)) + ")";
     else {
       if (!reported_.count(a->name)) {
         reported_.insert(a->name);
-        diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, n.call_loc,
+        diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, s.loc,
                       "the URScript program stops at '" + inst.path + "': a UR arm cannot run " +
                           Quote(a->name) + " (the bundle runs it in tcc-run's simulation)");
       }
       call = "tcc_unsupported(\"" + a->name + " in " + inst.path + "\")";
     }
     if (!ok) {
-      diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, n.call_loc,
-                    "a run-time value of '" + inst.path + "' state " + Quote(n.name) +
+      diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, s.loc,
+                    "a run-time value of '" + inst.path + "' state " + Quote(s.name) +
                         " has no URScript form; the program stops there");
-      call = "tcc_unsupported(\"run-time value in " + inst.path + "/" + n.name + "\")";
+      call = "tcc_unsupported(\"run-time value in " + inst.path + "/" + s.name + "\")";
     }
     out_ += "      tcc_r = " + call + "\n";
   }

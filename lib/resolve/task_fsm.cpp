@@ -67,7 +67,9 @@ BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const S
                  what + " must be " + WithArticle(want.ToString()));
     return BValue{};
   }
-  return BValue::Expression(model::Type{want.kind, {}, false}, e->ToString());
+  BValue b = BValue::Expression(model::Type{want.kind, {}, false}, e->ToString());
+  b.expr = std::move(e);  // the checked residual, which the URScript writer translates
+  return b;
 }
 
 // Symbols of a task instance: its resolved parameters (values; run-time ones as run-time).
@@ -244,6 +246,7 @@ class TaskFsmBuilder {
   bundle::State State(const model::SkillNode& n) {
     bundle::State s;
     s.name = n.name;
+    s.loc = n.call_loc.line ? n.call_loc : n.loc;
     switch (n.kind) {
       case model::SkillNode::Kind::kFinal:
         s.kind = bundle::State::Kind::kFinal;
