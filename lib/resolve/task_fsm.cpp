@@ -9,6 +9,7 @@
 #include "tcc/support/strings.h"
 
 #include "resolver.h"
+#include "scope.h"
 
 namespace tcc::resolve::resolver {
 
@@ -17,48 +18,22 @@ namespace {
 using bundle::BValue;
 using model::Value;
 
-// Names an expression may use while a task instance is being compiled.
-class Symbols {
- public:
-  void Set(const std::string& name, model::Symbol s) { map_[name] = std::move(s); }
-  model::SymbolLookup Lookup() const {
-    return [this](std::string_view n) -> const model::Symbol* {
-      auto it = map_.find(std::string(n));
-      return it == map_.end() ? nullptr : &it->second;
-    };
-  }
-  std::vector<std::string> Names() const {
-    std::vector<std::string> v;
-    for (const auto& [k, s] : map_) v.push_back(k);
-    return v;
-  }
-
- private:
-  std::map<std::string, model::Symbol> map_;
-};
-
 // An expression's value for the bundle: a folded constant, or the residual expression; neither
 // (written as null) after an error.
-BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Symbols& symbols,
+BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Scope& symbols,
                    model::Dialect dialect, DiagnosticEngine& diags, const std::string& what) {
   if (text.literal) {
     Value c;
     if (model::CoerceValue(*text.literal, want, dialect, &c)) return BValue::Constant(c);
     return BValue::Constant(*text.literal);
   }
-  if (want.kind == model::ValueKind::kString) {
-    // A string parameter takes text as is, unless it names a string symbol.
-    const model::Symbol* s =
-        IsIdentifier(text.text) && !text.quoted ? symbols.Lookup()(text.text) : nullptr;
-    if (!s || s->type.kind != model::ValueKind::kString)
-      return BValue::Constant(Value::String(text.text));
-  }
-  std::unique_ptr<model::Expr> e = model::ParsedExpr(text, diags);
+  // A string parameter takes text as is, unless it names a string symbol.
+  if (want.kind == model::ValueKind::kString && !IsStringReference(text, symbols))
+    return BValue::Constant(Value::String(text.text));
+  // Types are not required here: the skill checks reported mismatches already; a constant is
+  // coerced to the parameter's type below.
+  std::unique_ptr<model::Expr> e = CheckIn(text, symbols, dialect, nullptr, what, diags);
   if (!e) return BValue{};
-  model::CheckOptions o;
-  o.dialect = dialect;
-  o.known_names = symbols.Names();
-  if (!model::CheckExpr(*e, text, symbols.Lookup(), o, diags)) return BValue{};
   std::optional<Value> v = model::FoldExpr(e, symbols.Lookup(), dialect);
   Value c;
   if (v && model::CoerceValue(*v, want, dialect, &c)) return BValue::Constant(c);
@@ -72,18 +47,18 @@ BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const S
   return b;
 }
 
-// Symbols of a task instance: its resolved parameters (values; run-time ones as run-time).
-Symbols InstanceSymbols(const model::TaskInstance& inst) {
-  Symbols s;
+// The scope of a task instance: its resolved parameters (values; run-time ones as run-time).
+Scope InstanceSymbols(const model::TaskInstance& inst) {
+  Scope s;
   for (const model::ResolvedParam& p : inst.params) {
     model::Symbol sym{p.type, std::nullopt, true, "parameter"};
     if (p.state == model::ResolvedParam::State::kValue && p.value) {
       sym.value = p.value;
       sym.runtime = false;
     }
-    s.Set(p.name, sym);
+    s.Add(p.name, sym);
   }
-  s.Set("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true,
+  s.Add("_RESULT", model::Symbol{model::Type{model::ValueKind::kInt, {}, false}, std::nullopt, true,
                                  "result"});
   return s;
 }
@@ -281,7 +256,7 @@ class TaskFsmBuilder {
     if (atomic->name == "wait_user") return Dialog(n, std::move(s));
     s.kind = bundle::State::Kind::kSkill;
     s.skill = atomic->name;
-    Symbols config_symbols;
+    Scope config_symbols;
     for (const model::ParamDecl& p : atomic->params) {
       const model::Argument* given = nullptr;
       for (const auto& a : n.args) {
@@ -306,7 +281,7 @@ class TaskFsmBuilder {
         sym.value = ConfigSymbolValue(v, p.type);
         sym.runtime = !sym.value;
       }
-      config_symbols.Set(p.name, sym);
+      config_symbols.Add(p.name, sym);
       s.config[p.name] = std::move(v);
     }
     for (const model::MonitorDecl& m : atomic->monitors) {
@@ -324,7 +299,7 @@ class TaskFsmBuilder {
 
   // A monitor's settings are constants (the runner reads numbers, a unit axis, a gripper state).
   bundle::Monitor Monitor(const model::MonitorDecl& m, const model::SkillNode& n,
-                          const Symbols& config_symbols) {
+                          const Scope& config_symbols) {
     bundle::Monitor out;
     out.event = m.event;
     out.loc = m.loc;
@@ -410,7 +385,7 @@ class TaskFsmBuilder {
   const model::Project& project_;
   const model::Skill& skill_;
   DiagnosticEngine& diags_;
-  Symbols symbols_;
+  Scope symbols_;
   model::Dialect dialect_;
 };
 
