@@ -218,13 +218,8 @@ bool PenetrationMemo::Certify(const TriangleBvh& s, const TriangleBvh& l, double
           add(c);
         }
       }
-    } else if (y.count || (!x.count && (x.box.hi - x.box.lo).squaredNorm() >=
-                                           (y.box.hi - y.box.lo).squaredNorm())) {
-      stack.push_back({x.first, il});
-      stack.push_back({is + 1, il});
     } else {
-      stack.push_back({is, y.first});
-      stack.push_back({is, il + 1});
+      PushChildPairs(x, y, is, il, &stack);
     }
   }
   state.certificates.clear();

@@ -134,13 +134,8 @@ double SurfaceDistance(const TriangleBvh& a, const TriangleBvh& b, double max_di
         }
       }
       if (best == 0) break;
-    } else if (y.count || (!x.count && (x.box.hi - x.box.lo).squaredNorm() >=
-                                           (y.box.hi - y.box.lo).squaredNorm())) {
-      stack.push_back({x.first, ib});
-      stack.push_back({ia + 1, ib});
     } else {
-      stack.push_back({ia, y.first});
-      stack.push_back({ia, ib + 1});
+      PushChildPairs(x, y, ia, ib, &stack);
     }
   }
   if (pairs) *pairs += tested;

@@ -120,6 +120,21 @@ double PointDistance(const TriangleBvh& mesh, const Vec3& p);
 
 // ---- template implementation
 
+/// One step down a simultaneous descent of two trees from the node pair (ia, ib), neither
+/// pair a leaf pair: the larger inner node is split (a leaf never is), and both child pairs
+/// are pushed.
+inline void PushChildPairs(const TriangleBvh::Node& x, const TriangleBvh::Node& y, uint32_t ia,
+                           uint32_t ib, std::vector<std::pair<uint32_t, uint32_t>>* stack) {
+  if (y.count ||
+      (!x.count && (x.box.hi - x.box.lo).squaredNorm() >= (y.box.hi - y.box.lo).squaredNorm())) {
+    stack->push_back({x.first, ib});
+    stack->push_back({ia + 1, ib});
+  } else {
+    stack->push_back({ia, y.first});
+    stack->push_back({ia, ib + 1});
+  }
+}
+
 template <typename Visit>
 void ForEachNearPair(const TriangleBvh& a, const TriangleBvh& b, double margin, Visit&& visit) {
   if (a.empty() || b.empty()) return;
@@ -146,13 +161,8 @@ void ForEachNearPair(const TriangleBvh& a, const TriangleBvh& b, double margin, 
           if (!visit(ta, tb[j])) return;
         }
       }
-    } else if (y.count || (!x.count && (x.box.hi - x.box.lo).squaredNorm() >=
-                                           (y.box.hi - y.box.lo).squaredNorm())) {
-      stack.push_back({x.first, ib});
-      stack.push_back({ia + 1, ib});
     } else {
-      stack.push_back({ia, y.first});
-      stack.push_back({ia, ib + 1});
+      PushChildPairs(x, y, ia, ib, &stack);
     }
   }
 }
