@@ -3,7 +3,7 @@
 
 #include "tcc/load/dispatch.h"
 #include "tcc/load/document.h"
-#include "tcc/support/file_system.h"
+#include "tcc/load/input_file.h"
 #include "tcc/support/strings.h"
 
 namespace tcc::load {
@@ -53,16 +53,10 @@ std::optional<model::DispatchEvent> ReadEvent(const model::Node& n, DiagnosticEn
 std::vector<model::Node> ReadLines(const std::string& path, SourceManager& sources,
                                    DiagnosticEngine& diags) {
   std::vector<model::Node> out;
-  RealFileSystem fs;
-  ReadResult r = fs.ReadFile(path);
-  if (r.status != ReadResult::kOk) {
-    diags.Report(r.status == ReadResult::kIsDirectory ? DiagCode::kInputIsDirectory
-                                                      : DiagCode::kInputUnreadable,
-                 SourceLoc{}, "cannot read " + Quote(path) + ": " + r.error);
-    return out;
-  }
+  std::optional<std::string> contents = ReadInputText(path, diags);
+  if (!contents) return out;
   size_t line = 0, begin = 0;
-  const std::string& text = r.contents;
+  const std::string& text = *contents;
   while (begin <= text.size()) {
     size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();

@@ -35,16 +35,22 @@ bool MeshPathOk(const std::string& mesh, const SourceLoc& loc, DiagnosticEngine&
 
 }  // namespace
 
-FileId ReadInputFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diags) {
+std::optional<std::string> ReadInputText(const std::string& path, DiagnosticEngine& diags) {
   RealFileSystem fs;
   ReadResult r = fs.ReadFile(path);
   if (r.status != ReadResult::kOk) {
     diags.Report(r.status == ReadResult::kIsDirectory ? DiagCode::kInputIsDirectory
                                                       : DiagCode::kInputUnreadable,
                  SourceLoc{}, "cannot read " + Quote(path) + ": " + r.error);
-    return kNoFile;
+    return std::nullopt;
   }
-  return sources.AddBuffer(path, std::move(r.contents));
+  return std::move(r.contents);
+}
+
+FileId ReadInputFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diags) {
+  std::optional<std::string> text = ReadInputText(path, diags);
+  if (!text) return kNoFile;
+  return sources.AddBuffer(path, std::move(*text));
 }
 
 std::optional<model::Node> LoadDocumentFile(const std::string& path, bool json,

@@ -11,6 +11,10 @@
 
 namespace tcc::load {
 
+/// The bytes of \p path (as given on the command line); nullopt after the fatal diagnostic of
+/// an unreadable file (a directory, a missing file, no permission).
+std::optional<std::string> ReadInputText(const std::string& path, DiagnosticEngine& diags);
+
 /// Reads \p path (as given on the command line) into \p sources; kNoFile after the fatal
 /// diagnostic of an unreadable file.
 FileId ReadInputFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diags);
