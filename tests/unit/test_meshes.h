@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tcc/model/part.h"
+#include "tcc/model/pose.h"
 
 namespace tcc::testing {
 
@@ -118,6 +119,11 @@ inline Mesh MakePlateWithHole(double s, double t, double r, double depth, int n 
   }
   Finish(m);
   return m;
+}
+
+/// A pose at (x, y, z), not turned: where the tests put their meshes.
+inline model::Pose At(double x, double y, double z) {
+  return model::Pose{Vec3(x, y, z), Eigen::Quaterniond::Identity()};
 }
 
 }  // namespace tcc::testing

@@ -15,6 +15,7 @@ using collision::CollisionMesh;
 using collision::MeshCache;
 using model::Pose;
 using model::Vec3;
+using testing::At;
 using testing::MakeBox;
 using testing::MakeCylinder;
 using testing::MakePlateWithHole;
@@ -22,10 +23,6 @@ using testing::MakePlateWithHole;
 namespace {
 
 constexpr double mm = 1e-3;
-
-Pose At(double x, double y, double z) {
-  return Pose{Vec3(x, y, z), Eigen::Quaterniond::Identity()};
-}
 
 Pose Turned(const Pose& p, const Vec3& axis, double degrees) {
   return Pose{p.position, Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180, axis))};

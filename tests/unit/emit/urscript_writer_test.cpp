@@ -16,9 +16,9 @@
 
 #include "tcc/load/project_loader.h"
 #include "tcc/resolve/resolve.h"
-#include "tcc/support/file_system.h"
 
 #include "../diag_capture.h"
+#include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
@@ -73,12 +73,7 @@ struct Written {
 
 std::unique_ptr<Written> Write(const std::string& yaml) {
   auto w = std::make_unique<Written>();
-  InMemoryFileSystem fs;
-  fs.Add("w.yaml", yaml);
-  load::LoadOptions o;
-  o.file_system = &fs;
-  o.load_meshes = false;
-  w->project = load::LoadProject("w.yaml", o, w->sources, w->diags);
+  w->project = testing::LoadInMemory(yaml, w->sources, w->diags);
   REQUIRE(w->project);
   resolve::ResolveOptions ro;
   REQUIRE(resolve::CheckProgram(*w->project, ro, w->diags));

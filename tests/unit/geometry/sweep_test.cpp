@@ -12,6 +12,7 @@ using geometry::SweepQuery;
 using geometry::SweepTravel;
 using model::Pose;
 using model::Vec3;
+using testing::At;
 using testing::MakeBox;
 using testing::MakeCylinder;
 using testing::MakePlateWithHole;
@@ -19,10 +20,6 @@ using testing::MakePlateWithHole;
 namespace {
 
 constexpr double mm = 1e-3;
-
-Pose At(double x, double y, double z) {
-  return Pose{Vec3(x, y, z), Eigen::Quaterniond::Identity()};
-}
 
 // A peg of radius r standing in a hole of radius R on the z axis (plate top at z = 10 mm).
 struct Fit {

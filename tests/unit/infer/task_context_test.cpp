@@ -6,7 +6,8 @@
 
 #include "tcc/load/fuzzy.h"
 #include "tcc/load/project_loader.h"
-#include "tcc/support/file_system.h"
+
+#include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
@@ -54,12 +55,7 @@ struct Fixture {
   std::vector<model::TaskGeometry> geometry;
 
   Fixture() {
-    InMemoryFileSystem fs;
-    fs.Add("w.yaml", kWorkflow);
-    load::LoadOptions o;
-    o.file_system = &fs;
-    o.load_meshes = false;
-    project = load::LoadProject("w.yaml", o, sources, diags);
+    project = testing::LoadInMemory(kWorkflow, sources, diags);
     REQUIRE(project);
     REQUIRE(diags.error_count() == 0);
     geometry = {Insert(0, 0.0001), Insert(1, 0.0002), Insert(2, 0.002)};

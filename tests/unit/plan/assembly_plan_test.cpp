@@ -5,7 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include "tcc/load/project_loader.h"
-#include "tcc/support/file_system.h"
+
+#include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
@@ -30,12 +31,7 @@ struct Fixture {
   model::PrecedenceGraph precedence;
 
   Fixture() {
-    InMemoryFileSystem fs;
-    fs.Add("w.yaml", kWorkflow);
-    load::LoadOptions o;
-    o.file_system = &fs;
-    o.load_meshes = false;
-    project = load::LoadProject("w.yaml", o, sources, diags);
+    project = testing::LoadInMemory(kWorkflow, sources, diags);
     REQUIRE(project);
     REQUIRE(diags.error_count() == 0);
     precedence.tasks = {0, 1};

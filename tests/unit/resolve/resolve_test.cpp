@@ -4,9 +4,9 @@
 
 #include "tcc/load/project_loader.h"
 #include "tcc/model/expr_lang.h"
-#include "tcc/support/file_system.h"
 
 #include "../diag_capture.h"
+#include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
@@ -30,12 +30,7 @@ struct Run {
 std::unique_ptr<Run> Resolve(const std::string& yaml,
                              std::map<std::string, model::TaskContext> contexts = {}) {
   auto r = std::make_unique<Run>();
-  InMemoryFileSystem fs;
-  fs.Add("w.yaml", yaml);
-  load::LoadOptions o;
-  o.file_system = &fs;
-  o.load_meshes = false;
-  r->project = load::LoadProject("w.yaml", o, r->sm, r->diags);
+  r->project = testing::LoadInMemory(yaml, r->sm, r->diags);
   REQUIRE(r->project);
   resolve::ResolveOptions ro;
   r->checked = resolve::CheckProgram(*r->project, ro, r->diags);
