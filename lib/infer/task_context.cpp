@@ -257,20 +257,9 @@ class ContextBuilder {
     std::string key = std::to_string(text.loc.file) + ":" + std::to_string(text.loc.line) + ":" +
                       std::to_string(text.loc.column) + text.text;
     if (auto it = checked_.find(key); it != checked_.end()) return it->second.get();
-    std::unique_ptr<model::Expr> e;
-    if (text.literal) {
-      e = std::make_unique<model::Expr>();
-      e->kind = model::Expr::Kind::kLiteral;
-      e->value = *text.literal;
-      e->type = text.literal->type;
-    } else {
-      e = model::ParsedExpr(text, diags_);
-      if (e) {
-        model::CheckOptions o;
-        for (const auto& [n, t] : ContextTypes()) o.known_names.push_back(n);
-        if (!model::CheckExpr(*e, text, Lookup(nullptr), o, diags_)) e.reset();
-      }
-    }
+    model::CheckOptions o;
+    for (const auto& [n, t] : ContextTypes()) o.known_names.push_back(n);
+    std::unique_ptr<model::Expr> e = model::CheckedExpr(text, Lookup(nullptr), o, diags_);
     if (e && expected && !expected->Accepts(e->type)) {
       diags_.Report(expected->kind == e->type.kind ? DiagCode::kExprUnitMismatch
                                                    : DiagCode::kExprTypeMismatch,

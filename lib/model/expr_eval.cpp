@@ -670,6 +670,20 @@ bool CheckExpr(Expr& expr, const ExprText& source, const SymbolLookup& lookup,
   return c.Check(expr);
 }
 
+std::unique_ptr<Expr> CheckedExpr(const ExprText& text, const SymbolLookup& lookup,
+                                  const CheckOptions& options, DiagnosticEngine& diags) {
+  if (text.literal) {
+    auto e = std::make_unique<Expr>();
+    e->kind = Expr::Kind::kLiteral;
+    e->value = *text.literal;
+    e->type = text.literal->type;
+    return e;
+  }
+  std::unique_ptr<Expr> e = ParsedExpr(text, diags);
+  if (!e || !CheckExpr(*e, text, lookup, options, diags)) return nullptr;
+  return e;
+}
+
 std::optional<Value> EvalExpr(const Expr& expr, const SymbolLookup& lookup, Dialect dialect,
                               std::string* error) {
   Evaluator ev(lookup, dialect, error);

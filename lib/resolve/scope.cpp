@@ -42,28 +42,18 @@ Scope SkillScope(const model::Skill& skill, const model::Project& project) {
 std::unique_ptr<model::Expr> CheckIn(const model::ExprText& text, const Scope& scope,
                                      model::Dialect dialect, const model::Type* expected,
                                      const std::string& what, DiagnosticEngine& diags) {
-  std::unique_ptr<model::Expr> e;
-  if (text.literal) {
-    e = std::make_unique<model::Expr>();
-    e->kind = model::Expr::Kind::kLiteral;
-    e->value = *text.literal;
-    e->type = text.literal->type;
-  } else if (expected && expected->kind == model::ValueKind::kString &&
-             !IsStringReference(text, scope)) {
+  if (!text.literal && expected && expected->kind == model::ValueKind::kString &&
+      !IsStringReference(text, scope)) {
     // A string parameter takes the text itself ("M4", "close"), unless it names a string.
-    e = std::make_unique<model::Expr>();
-    e->kind = model::Expr::Kind::kLiteral;
-    e->value = model::Value::String(text.text);
-    e->type = e->value.type;
-    return e;
-  } else {
-    e = model::ParsedExpr(text, diags);
-    if (!e) return nullptr;
-    model::CheckOptions o;
-    o.dialect = dialect;
-    o.known_names = scope.Names();
-    if (!model::CheckExpr(*e, text, scope.Lookup(), o, diags)) return nullptr;
+    model::ExprText literal = text;
+    literal.literal = model::Value::String(text.text);
+    return model::CheckedExpr(literal, scope.Lookup(), {}, diags);
   }
+  model::CheckOptions o;
+  o.dialect = dialect;
+  o.known_names = scope.Names();
+  std::unique_ptr<model::Expr> e = model::CheckedExpr(text, scope.Lookup(), o, diags);
+  if (!e) return nullptr;
   if (expected && !expected->Accepts(e->type)) {
     bool unit = expected->kind == e->type.kind;
     diags.Report(unit ? DiagCode::kExprUnitMismatch : DiagCode::kExprTypeMismatch, text.loc,

@@ -56,6 +56,11 @@ struct CheckOptions {
 bool CheckExpr(Expr& expr, const ExprText& source, const SymbolLookup& lookup,
                const CheckOptions& options, DiagnosticEngine& diags);
 
+/// The checked tree of \p text: a structured value (text.literal) as a one-node tree, else
+/// load's parse of it, type-checked; nullptr after reporting.
+std::unique_ptr<Expr> CheckedExpr(const ExprText& text, const SymbolLookup& lookup,
+                                  const CheckOptions& options, DiagnosticEngine& diags);
+
 /// Evaluates a checked expression; nullopt when a variable has no value (or on a run-time
 /// error such as division by zero, described in \p error).
 std::optional<Value> EvalExpr(const Expr& expr, const SymbolLookup& lookup, Dialect dialect,
