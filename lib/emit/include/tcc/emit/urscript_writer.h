@@ -1,4 +1,4 @@
-// URScript programs for Universal Robots arms (spec/urscript.md): one program per bundle,
+// URScript programs for Universal Robots arms (README "tcc compile"): one program per bundle,
 // movel on p[x, y, z, rx, ry, rz] (metres, rotation vector), force_mode for guarded, insertion
 // and pressing states, the gripper and the screwdriver through digital outputs, timeouts and
 // progress messages.
@@ -21,7 +21,9 @@ struct UrScriptInput {
   std::string profile;
 };
 
-/// The program text. States the arm cannot run (no such atomic skill on a UR: recognize)
+/// The program text, printed from each instance's resolved state machine (TaskInstance::fsm:
+/// constants and checked residual trees); nothing is checked or folded here. States the arm
+/// cannot run (no such atomic skill on a UR: recognize)
 /// become a stop with a message, and a note says so.
 std::string WriteUrScript(const UrScriptInput& input, DiagnosticEngine& diags);
 
