@@ -23,8 +23,8 @@ struct UrScriptInput {
 
 /// The program text, printed from each instance's resolved state machine (TaskInstance::fsm:
 /// constants and checked residual trees); nothing is checked or folded here. States the arm
-/// cannot run (no such atomic skill on a UR: recognize)
-/// become a stop with a message, and a note says so.
+/// cannot run (no such atomic skill on a UR: recognize) become a stop with a message, and a
+/// note says so.
 std::string WriteUrScript(const UrScriptInput& input, DiagnosticEngine& diags);
 
 }  // namespace tcc::emit
