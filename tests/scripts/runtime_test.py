@@ -213,6 +213,14 @@ def test_usage(run_tool, root):
         expect(f"usage: {name} exits 2", p.returncode == 2, p.stdout[-300:] + p.stderr)
     p = run(run_tool, b, "--sim", "--inject", "timeout@insrt")
     expect("--inject suggests the state", "did you mean 'insert'" in p.stderr, p.stderr)
+    folder = os.path.dirname(b)
+    p = run(run_tool, folder, "--check")
+    expect("the folder tcc compile wrote names its bundle.json",
+           p.returncode == 0 and p.stdout.startswith(os.path.join(folder, "bundle.json") + ": valid bundle"),
+           p.stdout + p.stderr)
+    p = run(run_tool, os.path.dirname(folder), "--check")
+    expect("a folder without bundle.json is an unreadable input (exit 2)",
+           p.returncode == 2 and "is a directory" in p.stderr, p.stdout + p.stderr)
 
 
 class FakeController:

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "tcc-run 0.1.0");
   app.footer(kFooter);
   RunOptions o;
-  app.add_option("bundle", o.bundle, "the bundle (bundle.json written by tcc compile)");
+  app.add_option("bundle", o.bundle,
+                 "the bundle (bundle.json written by tcc compile, or the folder that holds it)");
   auto* backend = app.add_option_group("backend");
   backend->add_flag("--sim", o.sim, "run in the contact simulation");
   backend->add_option("--robot", o.robot, "send the URScript program to ur://HOST[:PORT]");

@@ -3,6 +3,7 @@
 #include "run_command.h"
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -103,6 +104,15 @@ bool ParseInjections(const RunOptions& o, const runtime::Bundle& bundle,
   return true;
 }
 
+// `tcc compile -o DIR` writes DIR/bundle.json; the folder names the bundle as well.
+std::string BundlePath(const std::string& given) {
+  std::error_code ec;
+  std::filesystem::path inside = std::filesystem::path(given) / "bundle.json";
+  if (std::filesystem::is_directory(given, ec) && std::filesystem::is_regular_file(inside, ec))
+    return inside.string();
+  return given;
+}
+
 }  // namespace
 
 int RunCommand(const RunOptions& o) {
@@ -119,12 +129,14 @@ int RunCommand(const RunOptions& o) {
     std::string error = runtime::ParseUrUrl(o.robot, &target);
     if (!error.empty()) return Usage("--robot: " + error);
   }
+  const std::string bundle_path = BundlePath(o.bundle);
   SourceManager sources;
   DiagnosticEngine diags;
   pipeline::LoadBundleOptions lo;
   lo.teach = o.teach;
   lo.load_meshes = o.sim;
-  std::optional<pipeline::LoadedBundle> loaded = pipeline::LoadBundle(o.bundle, lo, sources, diags);
+  std::optional<pipeline::LoadedBundle> loaded =
+      pipeline::LoadBundle(bundle_path, lo, sources, diags);
   std::optional<runtime::AnswersFile> answers;
   std::optional<runtime::WorldFile> world;
   if (loaded && !o.answers.empty()) answers = pipeline::LoadAnswers(o.answers, sources, diags);
@@ -136,7 +148,8 @@ int RunCommand(const RunOptions& o) {
     program_name = loaded->bundle.name + ".script";
     program = pipeline::ReadBundleFile(*loaded, program_name);
     if (!program) {
-      diags.Report(DiagCode::kRobotProgramMissing, SourceLoc{sources.Find(o.bundle), 0, 0, 0, ""},
+      diags.Report(DiagCode::kRobotProgramMissing,
+                   SourceLoc{sources.Find(bundle_path), 0, 0, 0, ""},
                    "no URScript program " + Quote(program_name) +
                        " next to the bundle; `tcc compile` writes it");
     }
@@ -148,7 +161,7 @@ int RunCommand(const RunOptions& o) {
   if (!ParseInjections(o, bundle, &injections)) return kExitUsage;
   if (o.check) {
     size_t states = runtime::StatePaths(bundle).size();
-    std::cout << o.bundle << ": valid bundle '" << bundle.name << "': " << bundle.tasks.size()
+    std::cout << bundle_path << ": valid bundle '" << bundle.name << "': " << bundle.tasks.size()
               << " task(s), " << states << " state(s)\n";
     return kExitOk;
   }
