@@ -227,10 +227,9 @@ std::string PrecedenceText(const model::Project& project, const model::Precedenc
                            const std::vector<model::TaskGeometry>& geometry) {
   size_t implied = 0;
   for (const auto& e : g.edges) implied += e.implied;
-  std::string s = "precedence graph of " + project.name + ": " + std::to_string(g.tasks.size()) +
-                  " tasks, " + std::to_string(g.edges.size()) + " edges (" +
-                  std::to_string(implied) + " implied)" + (g.acyclic() ? "" : ", with cycles") +
-                  "\n";
+  std::string s = "precedence graph of " + project.name + ": " + Counted(g.tasks.size(), "task") +
+                  ", " + Counted(g.edges.size(), "edge") + " (" + std::to_string(implied) +
+                  " implied)" + (g.acyclic() ? "" : ", with cycles") + "\n";
   s += "tasks:\n";
   for (int t : g.tasks) {
     const model::Task& task = project.tasks[t];

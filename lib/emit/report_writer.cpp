@@ -126,10 +126,10 @@ std::string WriteReportHtml(const ReportInput& in) {
       XmlEscape(p.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
   s += "<h1>" + XmlEscape(p.name) + "</h1>\n";
   if (!p.description.empty()) s += "<p>" + XmlEscape(p.description) + "</p>\n";
-  s += "<p class=\"src\">" + std::to_string(p.parts.size()) + " parts, " +
-       std::to_string(p.tasks.size()) + " tasks, " + std::to_string(in.program->instances.size()) +
-       " task instances; controller profile " + XmlEscape(in.profile) + "; sources " +
-       XmlEscape(in.source_hash) + "</p>\n";
+  s += "<p class=\"src\">" + Counted(p.parts.size(), "part") + ", " +
+       Counted(p.tasks.size(), "task") + ", " +
+       Counted(in.program->instances.size(), "task instance") + "; controller profile " +
+       XmlEscape(in.profile) + "; sources " + XmlEscape(in.source_hash) + "</p>\n";
   s += "<p><a href=\"#sequence\">sequence</a> · <a href=\"#schedule\">schedule</a> · <a "
        "href=\"#parameters\">parameters</a> · "
        "<a href=\"#graphs\">graphs</a> · <a href=\"#diagnostics\">diagnostics</a></p>\n";

@@ -48,6 +48,21 @@ std::string Join(const std::vector<std::string>& parts, std::string_view sep) {
   return out;
 }
 
+std::string Quote(std::string_view s) {
+  // Appended, not '+'-concatenated: GCC 12 warns (-Wstringop-overflow) about the temporary
+  // of "'" + std::string(s) wherever the inline version was expanded.
+  std::string out;
+  out.reserve(s.size() + 2);
+  out += '\'';
+  out.append(s);
+  out += '\'';
+  return out;
+}
+
+std::string Counted(size_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
 std::string WithArticle(std::string_view noun) {
   bool vowel =
       !noun.empty() && std::string_view("aeiouAEIOU").find(noun[0]) != std::string_view::npos;

@@ -16,7 +16,7 @@ size_t EditDistance(std::string_view a, std::string_view b);
 std::string ClosestMatch(std::string_view word, const std::vector<std::string>& candidates);
 
 /// Quotes for messages: 'name'.
-inline std::string Quote(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string Quote(std::string_view s);
 
 /// Joins with \p sep.
 std::string Join(const std::vector<std::string>& parts, std::string_view sep);
@@ -25,5 +25,8 @@ bool IsIdentifier(std::string_view s);
 
 /// "a length", "an angle".
 std::string WithArticle(std::string_view noun);
+
+/// "1 task", "2 tasks": \p n and the noun, plural (an appended s) unless n is 1.
+std::string Counted(size_t n, std::string_view noun);
 
 }  // namespace tcc
