@@ -1,7 +1,7 @@
 // Resolution (spec/resolve.md): the static checks of skills and workflows, and the value of
-// every parameter of every task instance with its provenance. Precedence: an explicit value >
-// a flow binding > a derivation table > inference > the default; a primary parameter with no
-// value is an error unless it may be taught at run time.
+// every parameter of every task instance with its provenance. Precedence (param_values.cpp):
+// an explicit value > a flow binding > inference (the task context) > a derivation table > the
+// default; a primary parameter with no value is an error unless it may be taught at run time.
 #pragma once
 
 #include <map>
