@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "../diag_capture.h"
 #include "stn_test_util.h"
 
 using namespace tcc;        // NOLINT(google-build-using-namespace): test file
@@ -124,7 +125,7 @@ TEST_CASE("satisfies: type and location", "[plan][anchor]") {
 }
 
 TEST_CASE("anchoring equals brute force on random instances", "[plan][anchor][property]") {
-  testing::Rng rng{2026};
+  plan::testing::Rng rng{2026};
   model::Ontology o = TestOntology();
   std::vector<std::string> leaves = o.LeavesUnder(0);
   int complete = 0, incomplete = 0;
@@ -155,7 +156,7 @@ TEST_CASE("anchoring equals brute force on random instances", "[plan][anchor][pr
     }
     CostMatrix costs = AnchorCosts(o, project.templates, world);
     Brute brute = BruteForce(costs);
-    DiagnosticEngine diags;
+    tcc::testing::DiagCapture diags;
     std::optional<Anchoring> a = Anchor(project, world, diags);
     REQUIRE(a);
     REQUIRE(a->complete == brute.complete);
@@ -179,6 +180,10 @@ TEST_CASE("anchoring equals brute force on random instances", "[plan][anchor][pr
       CHECK(a->shortfall == templates - brute.max_served);
       CHECK(static_cast<int>(a->unserved.size()) >= a->shortfall);
       CHECK(diags.error_count() == a->unserved.size());
+      for (int i : a->unserved) {
+        diags.Expect(DiagCode::kAnchorIncomplete,
+                     "template 't" + std::to_string(i) + "' cannot be served");
+      }
       // Each unserved template together with its group can use too few parts.
       CHECK(static_cast<int>(a->usable.size()) ==
             static_cast<int>(a->unserved.size()) - a->shortfall);
@@ -204,21 +209,20 @@ TEST_CASE("anchoring prefers the nearest of equal candidates and reports what is
   world.parts.push_back(Perceived("far", "hdmi", Vec3(0.4, 0, 0)));
   world.parts.push_back(Perceived("near", "rj45", Vec3(0.1, 0, 0)));
   world.parts.push_back(Perceived("red_out", "red", Vec3(2, 0, 0)));
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   std::optional<Anchoring> a = Anchor(project, world, diags);
   REQUIRE(a);
   CHECK_FALSE(a->complete);
   REQUIRE(a->unserved == std::vector<int>{1});
   REQUIRE(diags.error_count() == 1);
-  std::vector<Diagnostic> d = diags.Sorted();
-  CHECK(d[0].message ==
+  Diagnostic d = diags.Expect(DiagCode::kAnchorIncomplete, "template 'gear'");
+  CHECK(d.message ==
         "template 'gear' cannot be served: no perceived part of type 'red' lies inside its area");
-  REQUIRE(d[0].notes.size() == 3);
-  CHECK(d[0].notes[0].message.find("'red_out' (red) was perceived 2 m away: outside its area") ==
-        0);
+  REQUIRE(d.notes.size() == 3);
+  CHECK(d.notes[0].message.find("'red_out' (red) was perceived 2 m away: outside its area") == 0);
 
   world.parts[2].pose.position = Vec3(0.3, 0.3, 0);
-  DiagnosticEngine ok;
+  tcc::testing::DiagCapture ok;
   a = Anchor(project, world, ok);
   REQUIRE(a);
   CHECK(a->complete);
@@ -228,7 +232,7 @@ TEST_CASE("anchoring prefers the nearest of equal candidates and reports what is
 
 TEST_CASE("grid placement: footprints do not overlap and keep the clearance",
           "[plan][anchor][property]") {
-  testing::Rng rng{7};
+  plan::testing::Rng rng{7};
   int placed = 0, full = 0;
   for (int trial = 0; trial < 300; ++trial) {
     double c = rng.Int(0, 4) * 0.005;

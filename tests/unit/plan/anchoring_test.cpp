@@ -6,6 +6,8 @@
 #include "tcc/load/world.h"
 #include "tcc/plan/anchor.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -39,7 +41,7 @@ std::optional<Anchored> AnchorTo(const model::Project& project, const std::strin
 
 TEST_CASE("kitting: anchoring and the anchored project", "[plan][anchor]") {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project = LoadKitting(sources, diags);
   REQUIRE(project);
   std::optional<Anchored> anchored = AnchorTo(*project, "", sources, diags);
@@ -69,7 +71,7 @@ TEST_CASE("kitting: anchoring and the anchored project", "[plan][anchor]") {
 
 TEST_CASE("kitting: the world without the USB-A connector", "[plan][anchor]") {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project = LoadKitting(sources, diags);
   REQUIRE(project);
   std::optional<Anchored> anchored =
@@ -78,6 +80,7 @@ TEST_CASE("kitting: the world without the USB-A connector", "[plan][anchor]") {
   CHECK_FALSE(anchored->anchoring.complete);
   CHECK(anchored->anchoring.unserved == std::vector<int>{1});
   CHECK(diags.error_count() == 1);
+  diags.Expect(DiagCode::kAnchorIncomplete, "cannot be served");
 }
 
 TEST_CASE("inline regions, precise poses and volumes", "[plan][anchor]") {
@@ -99,7 +102,7 @@ TEST_CASE("inline regions, precise poses and volumes", "[plan][anchor]") {
   options.file_system = &fs;
   options.load_prelude = false;
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project =
       load::LoadProject("p/workflow.yaml", options, sources, diags);
   REQUIRE(project);

@@ -6,6 +6,7 @@
 
 #include "tcc/load/project_loader.h"
 
+#include "../diag_capture.h"
 #include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
@@ -26,7 +27,7 @@ tasks:
 
 struct Fixture {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project;
   model::PrecedenceGraph precedence;
 
@@ -97,4 +98,6 @@ TEST_CASE("plan replays events and skips those that do not fit", "[plan][assembl
   CHECK_FALSE((*steps)[1].accepted);
   CHECK((*steps)[1].tasks[1].earliest_start == Approx(25));
   CHECK(f.diags.error_count() == 2);
+  f.diags.Expect(DiagCode::kDispatchBadEvent, "unknown task 'place_3'");
+  f.diags.Expect(DiagCode::kDispatchRefused, "event 'done' of 'place_2'");
 }

@@ -6,11 +6,12 @@
 
 #include "tcc/plan/apsp.h"
 
+#include "../diag_capture.h"
 #include "stn_test_util.h"
 
 using namespace tcc;        // NOLINT(google-build-using-namespace): test file
 using namespace tcc::plan;  // NOLINT(google-build-using-namespace): test file
-using testing::Sec;
+using plan::testing::Sec;
 
 namespace {
 
@@ -55,7 +56,7 @@ void CheckCycle(const DistanceGraph& graph, const NegativeCycle& cycle) {
 }  // namespace
 
 TEST_CASE("planning.md worked example: earliest and latest times", "[plan][stn]") {
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   std::optional<StnSolveResult> r = SolveStn(WorkedExample(10), {}, diags);
   REQUIRE(r);
   CHECK(diags.size() == 0);
@@ -65,7 +66,7 @@ TEST_CASE("planning.md worked example: earliest and latest times", "[plan][stn]"
 }
 
 TEST_CASE("planning.md inconsistent variant: the cycle of weight -1", "[plan][stn]") {
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   model::Stn stn = WorkedExample(4);
   std::optional<StnSolveResult> r = SolveStn(stn, {}, diags);
   REQUIRE(r);
@@ -79,7 +80,7 @@ TEST_CASE("planning.md inconsistent variant: the cycle of weight -1", "[plan][st
   for (const DistanceEdge& e : cycle.edges) constraints.push_back(e.constraint);
   CHECK(constraints == std::vector<int>{3, 2, 1, 0, 4});
   REQUIRE(diags.error_count() == 1);
-  Diagnostic d = diags.Sorted().front();
+  Diagnostic d = diags.Expect(DiagCode::kStnInconsistent, "around the cycle");
   CHECK(d.code == DiagCode::kStnInconsistent);
   CHECK(d.notes.size() == 5);
   CHECK(d.notes[0].message == "t(e2) - t(origin) <= 4 s");
@@ -99,7 +100,7 @@ TEST_CASE("seed 003 Cranfield subset: two square pegs independent, both before t
   stn.AddConstraint(4, 5, 0, model::kStnUnbounded, "step 2 before step 3");
   stn.AddConstraint(0, 1, 0, model::kStnUnbounded);
   stn.AddConstraint(0, 3, 0, model::kStnUnbounded);
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   SECTION("no deadline: latest times are unbounded") {
     std::optional<StnSolveResult> r = SolveStn(stn, {}, diags);
     REQUIRE(r);
@@ -124,7 +125,9 @@ TEST_CASE("seed 003 Cranfield subset: two square pegs independent, both before t
     // origin -> e3 (35), e3 -> s3 (-20), s3 -> e1 (0), e1 -> s1 (-20), s1 -> origin (0).
     CHECK(r->schedule.cycle.Events() == std::vector<int>{0, 6, 5, 2, 1});
     CHECK(r->schedule.cycle.weight == Sec(-5));
-    CHECK(diags.Sorted().front().notes[0].message == "deadline: t(e3) - t(origin) <= 35 s");
+    Diagnostic d = diags.Expect(DiagCode::kStnInconsistent, "around the cycle");
+    REQUIRE_FALSE(d.notes.empty());
+    CHECK(d.notes[0].message == "deadline: t(e3) - t(origin) <= 35 s");
   }
 }
 
@@ -163,7 +166,7 @@ TEST_CASE("unbounded windows, isolated events and cycles away from the origin", 
     stn.AddConstraint(0, 1, 0.1, 0.1);
     stn.AddConstraint(1, 2, 0.2, 0.2);
     stn.AddConstraint(0, 2, 0.3, 0.3);
-    DiagnosticEngine diags;
+    tcc::testing::DiagCapture diags;
     std::optional<StnSolveResult> r = SolveStn(stn, {}, diags);
     REQUIRE(r);
     CHECK(r->schedule.consistent);
@@ -190,25 +193,30 @@ TEST_CASE("bounds are converted to exact ticks", "[plan][stn]") {
   stn.AddEvent("a");
   stn.AddEvent("b");
   stn.AddConstraint(0, 1, 1e-7, HUGE_VAL);
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   REQUIRE(ConvertStn(stn, diags));
   CHECK(diags.warning_count() == 1);
+  diags.Expect(DiagCode::kStnBoundRounded, "not a whole number of microseconds");
   stn.AddConstraint(0, 1, HUGE_VAL, HUGE_VAL);  // min = +inf can never hold
   CHECK(!ConvertStn(stn, diags));
   CHECK(diags.error_count() == 1);
+  diags.Expect(DiagCode::kStnTimeOutOfRange, "outside the range of exact STN times");
+  // The first constraint is converted again, and rounded again.
+  diags.Expect(DiagCode::kStnBoundRounded, "not a whole number of microseconds");
   model::Stn big;
   big.AddEvent("a");
   for (int i = 0; i < 3; ++i) big.AddConstraint(0, 0, -1e12, 1e12);
-  DiagnosticEngine big_diags;
+  tcc::testing::DiagCapture big_diags;
   CHECK(!ConvertStn(big, big_diags));  // each fits, their sum does not
   CHECK(big_diags.error_count() == 1);
+  big_diags.Expect(DiagCode::kStnTimeOutOfRange, "sum to more than");
 }
 
 TEST_CASE("Bellman–Ford agrees with Floyd–Warshall on random networks", "[plan][stn][property]") {
-  testing::Rng rng{20240601};
+  plan::testing::Rng rng{20240601};
   int consistent = 0, inconsistent = 0;
   for (int round = 0; round < 3000; ++round) {
-    testing::Network net = testing::RandomNetwork(rng, round < 2000 ? 8 : 40);
+    plan::testing::Network net = plan::testing::RandomNetwork(rng, round < 2000 ? 8 : 40);
     DistanceGraph g(net.events, net.constraints);
     StnSchedule s = SolveSchedule(g);
     std::optional<DistanceMatrix> fw = FloydWarshall(g);
