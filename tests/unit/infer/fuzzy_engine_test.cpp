@@ -11,6 +11,8 @@
 
 #include "tcc/load/fuzzy.h"
 
+#include "../diag_capture.h"
+
 using tcc::infer::CompileFuzzyEngine;
 using tcc::infer::FuzzyEvaluator;
 
@@ -18,7 +20,7 @@ namespace {
 
 struct Loaded {
   tcc::SourceManager sources;
-  tcc::DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   std::optional<tcc::model::FuzzyEngine> engine;
 };
 
@@ -231,6 +233,9 @@ RuleBlock:
   CHECK_FALSE(CompileFuzzyEngine(*l->engine, l->diags));
   // No conjunction, no aggregation, no implication.
   CHECK(l->diags.error_count() == 3);
+  l->diags.Expect(tcc::DiagCode::kFuzzyEngineIncomplete, "has no conjunction");
+  l->diags.Expect(tcc::DiagCode::kFuzzyEngineIncomplete, "but no aggregation");
+  l->diags.Expect(tcc::DiagCode::kFuzzyEngineIncomplete, "has no implication");
 }
 
 TEST_CASE("EvaluateFuzzyEngine: named inputs, outputs and the fired rules") {
@@ -242,6 +247,8 @@ TEST_CASE("EvaluateFuzzyEngine: named inputs, outputs and the fired rules") {
   REQUIRE(r->fired.size() == 1);
   CHECK(r->fired[0].degree == Approx(0.7));
   CHECK_FALSE(tcc::infer::EvaluateFuzzyEngine(*l->engine, {{"z", 1}}, tcc::SourceLoc{}, l->diags));
+  l->diags.Expect(tcc::DiagCode::kFuzzyUnknownVariable, "has no input variable 'z'");
+  l->diags.Expect(tcc::DiagCode::kFuzzyUnknownVariable, "no value for input variable 'x'");
 }
 
 namespace {

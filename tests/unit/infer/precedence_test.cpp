@@ -3,6 +3,8 @@
 #include "tcc/infer/assembly_graphs.h"
 #include "tcc/support/diagnostic_engine.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;
 
 namespace {
@@ -66,7 +68,7 @@ TEST_CASE("a part that blocks a task's sweep is assembled after it") {
   Fixture f(3);
   f.Block(0, 2);  // the lid (p2) blocks the rotor (t0)
   f.Block(1, 2);
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::PrecedenceGraph g = f.Graph(diags);
   CHECK(g.acyclic());
   CHECK(g.edges.size() == 2);
@@ -83,7 +85,7 @@ TEST_CASE("user constraints are merged and marked; implied edges are found") {
   f.Block(1, 2);
   f.Block(0, 2);
   f.After(2, 0);  // the user also says t2 after t0
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::PrecedenceGraph g = f.Graph(diags);
   REQUIRE(g.edges.size() == 3);
   const model::PrecedenceEdge& e02 = g.edges[1];
@@ -101,13 +103,13 @@ TEST_CASE("a cycle is an error that names its tasks and each edge's reason") {
   Fixture f(3);
   f.Block(0, 1);
   f.Block(1, 0);
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::PrecedenceGraph g = f.Graph(diags);
   CHECK_FALSE(g.acyclic());
   REQUIRE(g.cycles.size() == 1);
   CHECK(g.cycles[0] == std::vector<int>{0, 1});
   REQUIRE(diags.size() == 1);
-  Diagnostic d = diags.Sorted()[0];
+  Diagnostic d = diags.Expect(DiagCode::kPrecedenceCycle, "'t0', 't1'");
   CHECK(d.code == DiagCode::kPrecedenceCycle);
   CHECK(d.message.find("'t0', 't1'") != std::string::npos);
   REQUIRE(d.notes.size() == 2);
@@ -120,10 +122,10 @@ TEST_CASE("a user constraint against the geometry closes a cycle") {
   Fixture f(2);
   f.Block(0, 1);  // t0 before t1 by geometry
   f.After(0, 1);  // the user writes t0 after t1
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::PrecedenceGraph g = f.Graph(diags);
   REQUIRE(diags.size() == 1);
-  Diagnostic d = diags.Sorted()[0];
+  Diagnostic d = diags.Expect(DiagCode::kPrecedenceCycle, "'t0', 't1'");
   REQUIRE(d.notes.size() == 2);
   CHECK(d.notes[1].message == "'t0' is written to come after 't1'");
 }
@@ -135,12 +137,12 @@ TEST_CASE("fixed parts and parts without a task give no edges") {
   fixture.fixed = true;
   f.project.parts.push_back(fixture);
   f.Block(0, 2);  // (a feasible sweep never lists one, but if it did: no task places it)
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   CHECK(f.Graph(diags).edges.empty());
 }
 
 TEST_CASE("sequence counts") {
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   SECTION("an antichain of 5 tasks has 5! orders") {
     Fixture f(5);
     CHECK(*infer::CountSequences(f.Graph(diags)) == "120");

@@ -7,6 +7,7 @@
 #include "tcc/load/fuzzy.h"
 #include "tcc/load/project_loader.h"
 
+#include "../diag_capture.h"
 #include "../load_in_memory.h"
 
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
@@ -50,7 +51,7 @@ model::TaskGeometry Insert(int task, double clearance) {
 
 struct Fixture {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<model::Project> project;
   std::vector<model::TaskGeometry> geometry;
 
