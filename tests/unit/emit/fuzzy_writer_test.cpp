@@ -8,6 +8,8 @@
 #include "tcc/infer/fuzzy_engine.h"
 #include "tcc/load/fuzzy.h"
 
+#include "../diag_capture.h"
+
 using tcc::emit::FormatFuzzyliteNumber;
 
 TEST_CASE("numbers as fuzzylite's Op::str with -decimals") {
@@ -58,7 +60,7 @@ RuleBlock: rb
   rule: if x is very mid then y is b and w is c
 )";
   tcc::SourceManager sources;
-  tcc::DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   auto first = tcc::load::ReadFll(sources, sources.AddBuffer("a.fll", fll), diags);
   REQUIRE(first);
   std::string text = tcc::emit::WriteFll(*first);

@@ -6,6 +6,8 @@
 
 #include "tcc/emit/skill_yaml.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -102,7 +104,7 @@ std::vector<model::ModelMaster> Masters() {
 TEST_CASE("export: ids, positions, ports, frames and poses of a tcc-written skill",
           "[emit][teaching]") {
   model::Skill s = Sample();
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   std::optional<std::string> out = emit::WriteTeachingTasks({&s}, Masters(), Profile(), diags);
   REQUIRE(out);
   CHECK(diags.size() == 0);
@@ -131,14 +133,17 @@ TEST_CASE("export: what the plugin cannot express is an error", "[emit][teaching
   model::Skill s = Sample();
   s.transitions.push_back(Edge("open2", "done", "timeout"));
   s.params[0].type.kind = model::ValueKind::kVec3;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   CHECK_FALSE(emit::WriteTeachingTasks({&s}, Masters(), Profile(), diags));
   CHECK(diags.error_count() == 2);
+  diags.Expect(DiagCode::kTeachingExportUnsupported, "fires on 'timeout'");
+  diags.Expect(DiagCode::kTeachingExportUnsupported, "plugin parameters are int, double or frame");
   s = Sample();
   s.teaching_dialect = false;
-  DiagnosticEngine d2;
+  testing::DiagCapture d2;
   CHECK_FALSE(emit::WriteTeachingTasks({&s}, Masters(), Profile(), d2));
   CHECK(d2.error_count() == 1);
+  d2.Expect(DiagCode::kTeachingExportUnsupported, "is written in tcc's own dialect");
 }
 
 TEST_CASE("tcc YAML: transitions on their states, numbers as written", "[emit][teaching]") {

@@ -5,6 +5,7 @@
 #include "tcc/geometry/assembly.h"
 #include "tcc/support/diagnostic_engine.h"
 
+#include "../diag_capture.h"
 #include "../test_meshes.h"
 
 using namespace tcc;
@@ -188,7 +189,7 @@ TEST_CASE(
   lid.candidates[0].assembly = -Vec3::UnitZ();
   lid.sweep_length = 50 * mm;
   motions.push_back(lid);
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::GeometryFacts facts =
       geometry::AnalyzeAssembly(p, motions, geometry::GeometryOptions{}, diags);
   CHECK(diags.size() == 0);
@@ -218,22 +219,24 @@ TEST_CASE("AnalyzeAssembly: a part blocked by a fixed part along every direction
   p.tasks.push_back(task);
   p.parts[2].fixed = true;  // the lid cannot be taken away
   std::vector<model::TaskMotion> motions{PegMotion({-Vec3::UnitZ()})};
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::GeometryFacts facts =
       geometry::AnalyzeAssembly(p, motions, geometry::GeometryOptions{}, diags);
   CHECK(facts.tasks[0].chosen < 0);
   REQUIRE(diags.size() == 1);
   CHECK(diags.Sorted()[0].code == DiagCode::kNoFeasibleDirection);
+  diags.Expect(DiagCode::kNoFeasibleDirection, "task 'insert_peg' cannot be done");
 }
 
 TEST_CASE("AnalyzeAssembly: overlapping parts are an error with the depth") {
   model::Project p = PegUnderLid();
   p.parts[2].pose = At(0, 0, 30 * mm);  // the lid 2 mm into the peg
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   model::GeometryFacts facts = geometry::AnalyzeAssembly(p, {}, geometry::GeometryOptions{}, diags);
   REQUIRE(facts.overlaps.size() == 1);
   CHECK(facts.overlaps[0].a == 1);
   CHECK(facts.overlaps[0].b == 2);
   CHECK(facts.overlaps[0].depth == Approx(2 * mm).margin(0.05 * mm));
   CHECK(diags.error_count() == 1);
+  diags.Expect(DiagCode::kPartsOverlap, "parts 'peg' and 'lid' overlap");
 }
