@@ -5,6 +5,8 @@
 
 #include "tcc/model/expr_lang.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;         // NOLINT(google-build-using-namespace): test file
 using namespace tcc::model;  // NOLINT(google-build-using-namespace): test file
 
@@ -12,7 +14,7 @@ namespace {
 
 struct Env {
   std::map<std::string, Symbol> symbols;
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   Dialect dialect = Dialect::kTcc;
 
   SymbolLookup Lookup() {
@@ -72,13 +74,14 @@ TEST_CASE("expressions: unit errors point at the operator's operands", "[model][
   CHECK_FALSE(env.Check("d + 2 s"));
   CHECK(env.FirstCode() == DiagCode::kExprUnitMismatch);
   CHECK(env.FirstColumn() == 1);
+  env.diags.Expect(DiagCode::kExprUnitMismatch, "'+' adds a length and a time");
 }
 
 TEST_CASE("expressions: unknown names get a suggestion and a position", "[model][expr]") {
   Env env;
   env.Add("graspF", Value::MakePose(Pose{}));
   CHECK_FALSE(env.Check("xyz(grapsF)"));
-  auto d = env.diags.Sorted().at(0);
+  auto d = env.diags.Expect(DiagCode::kExprUnknownName, "unknown name 'grapsF'");
   CHECK(d.code == DiagCode::kExprUnknownName);
   CHECK(d.loc.column == 5);
   CHECK(d.message.find("did you mean 'graspF'") != std::string::npos);
@@ -89,12 +92,16 @@ TEST_CASE("expressions: syntax errors have a position", "[model][expr]") {
   CHECK_FALSE(env.Check("1 + * 2"));
   CHECK(env.FirstCode() == DiagCode::kExprSyntax);
   CHECK(env.FirstColumn() == 5);
+  env.diags.Expect(DiagCode::kExprSyntax, "expected a value but found '*'");
   Env e2;
   CHECK_FALSE(e2.Check("[1, 2]"));
+  e2.diags.Expect(DiagCode::kExprSyntax, "a vector has 3 elements");
   Env e3;
   CHECK_FALSE(e3.Check(std::string(500, '(') + "1" + std::string(500, ')')));
+  e3.diags.Expect(DiagCode::kExprSyntax, "expression nests too deeply");
   Env e4;
   CHECK_FALSE(e4.Check("3 furlong"));
+  e4.diags.Expect(DiagCode::kExprSyntax, "unknown unit 'furlong'");
 }
 
 TEST_CASE("expressions: the teachingPlugin's frame arithmetic", "[model][expr]") {
@@ -129,6 +136,7 @@ TEST_CASE("expressions: poses compose, invert and offset along their axes", "[mo
   CHECK(v->v.y() == Approx(0.1));
   CHECK_FALSE(env.Check("F + F"));  // poses do not add in tcc
   CHECK(env.FirstCode() == DiagCode::kExprTypeMismatch);
+  env.diags.Expect(DiagCode::kExprTypeMismatch, "poses do not add");
 }
 
 TEST_CASE("expressions: conditions", "[model][expr]") {
@@ -148,13 +156,16 @@ TEST_CASE("expressions: calls are checked", "[model][expr]") {
   env.Add("F", Value::MakePose(Pose{}));
   CHECK_FALSE(env.Check("xyz(F, F)"));
   CHECK(env.FirstCode() == DiagCode::kExprBadCall);
+  env.diags.Expect(DiagCode::kExprBadCall, "xyz takes 1 argument, not 2");
   Env e2;
   CHECK_FALSE(e2.Check("frob(1)"));
   CHECK(e2.FirstCode() == DiagCode::kExprBadCall);
+  e2.diags.Expect(DiagCode::kExprBadCall, "unknown function 'frob'");
   Env e3;
   e3.Add("d", Value::Scalar(1, dim::kTime));
   CHECK_FALSE(e3.Check("rotFromRpy([d, d, d])"));
   CHECK(e3.FirstCode() == DiagCode::kExprUnitMismatch);
+  e3.diags.Expect(DiagCode::kExprUnitMismatch, "not a vec3 of time");
 }
 
 TEST_CASE("expressions: folding keeps what depends on run-time values", "[model][expr]") {
