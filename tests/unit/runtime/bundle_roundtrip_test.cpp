@@ -14,6 +14,8 @@
 #include "tcc/pipeline/compile.h"
 #include "tcc/runtime/bundle_reader.h"
 
+#include "../diag_capture.h"
+
 using namespace tcc;  // NOLINT(google-build-using-namespace): test file
 
 namespace {
@@ -31,7 +33,7 @@ std::string ReadText(const fs::path& path) {
 // reader refused it.
 std::string ReadAndWrite(const std::string& json, const std::string& name) {
   SourceManager sources;
-  DiagnosticEngine diags;
+  testing::DiagCapture diags;
   FileId f = sources.AddBuffer(name, json);
   std::optional<model::Node> root = load::ParseJson(sources, f, diags);
   std::optional<runtime::Bundle> bundle;
@@ -58,7 +60,7 @@ TEST_CASE("every example's bundle reads back into the model and writes out byte 
     options.output_dir = (out / name).string();
     options.emit = {"bundle"};
     SourceManager sources;
-    DiagnosticEngine diags;
+    testing::DiagCapture diags;
     pipeline::RunCompile(workflow.string(), options, sources, diags);
     REQUIRE_FALSE(diags.has_errors());
     std::string written = ReadText(out / name / "bundle.json");

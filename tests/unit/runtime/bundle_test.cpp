@@ -1,8 +1,12 @@
 // Reading and validating bundles: every problem is reported with its JSON pointer and line.
+#include <memory>
+
 #include <catch2/catch.hpp>
 
 #include "tcc/load/document.h"
 #include "tcc/runtime/bundle_reader.h"
+
+#include "../diag_capture.h"
 
 using namespace tcc;           // NOLINT(google-build-using-namespace): test file
 using namespace tcc::runtime;  // NOLINT(google-build-using-namespace): test file
@@ -25,29 +29,32 @@ const char* kMove =
     R"({"name": "a", "skill": "move_cartesian", "config": {"goal": {"position": [0, 0, 0.3], "quaternion": [1, 0, 0, 0]}}})";
 const char* kFinal = R"({"name": "done", "kind": "final"})";
 
+// The diagnostics are checked when a Checked goes away: each must have been found by Has.
 struct Checked {
   std::optional<Bundle> bundle;
-  std::vector<Diagnostic> diags;
+  std::unique_ptr<testing::DiagCapture> diags = std::make_unique<testing::DiagCapture>();
 };
 
 Checked Check(const std::string& json, bool teach = false) {
   SourceManager sources;
-  DiagnosticEngine diags;
-  FileId f = sources.AddBuffer("bundle.json", json);
-  std::optional<model::Node> root = load::ParseJson(sources, f, diags);
   Checked c;
+  FileId f = sources.AddBuffer("bundle.json", json);
+  std::optional<model::Node> root = load::ParseJson(sources, f, *c.diags);
   if (root) {
     BundleReadOptions o;
     o.teach = teach;
-    c.bundle = ReadBundle(*root, o, diags);
+    c.bundle = ReadBundle(*root, o, *c.diags);
   }
-  c.diags = diags.Sorted();
   return c;
 }
 
+// Whether a diagnostic with \p code and \p text was reported; consumes it if so.
 bool Has(const Checked& c, DiagCode code, const std::string& text) {
-  for (const Diagnostic& d : c.diags) {
-    if (d.code == code && d.message.find(text) != std::string::npos) return true;
+  for (const Diagnostic& d : c.diags->Unconsumed()) {
+    if (d.code == code && d.message.find(text) != std::string::npos) {
+      c.diags->Expect(code, text);
+      return true;
+    }
   }
   return false;
 }
@@ -57,7 +64,7 @@ bool Has(const Checked& c, DiagCode code, const std::string& text) {
 TEST_CASE("bundle: a valid bundle reads without diagnostics", "[runtime][bundle]") {
   Checked c = Check(Base(std::string("[") + kMove + "," + kFinal + "]",
                          R"([{"from": "a", "on": "reached", "to": "done"}])"));
-  CHECK(c.diags.empty());
+  CHECK(c.diags->size() == 0);
   REQUIRE(c.bundle);
   CHECK(c.bundle->tasks.at(0).fsm.states.size() == 2);
 }
@@ -71,8 +78,9 @@ TEST_CASE("bundle: schema-level problems name the JSON pointer", "[runtime][bund
   CHECK(Has(t, DiagCode::kBundleWrongType, "/tasks/0/fsm/states/0/name: expected a string"));
   Checked k = Check(Base(R"([{"name": "a", "skil": "move_cartesian"}])", "[]"));
   CHECK(Has(k, DiagCode::kBundleUnknownKey, "unknown key 'skil'; did you mean 'skill'?"));
-  REQUIRE_FALSE(k.diags.empty());
-  CHECK(k.diags.front().loc.line > 0);  // located in the file
+  CHECK(Has(k, DiagCode::kBundleMissingField, "/tasks/0/fsm/states/0: missing field 'skill'"));
+  REQUIRE(k.diags->size() > 0);
+  CHECK(k.diags->Sorted().front().loc.line > 0);  // located in the file
 }
 
 TEST_CASE("bundle: decision and command states are read, and refused before anything runs",
@@ -83,6 +91,7 @@ TEST_CASE("bundle: decision and command states are read, and refused before anyt
       R"([{"from": "a", "on": "reached", "to": "done"}])"));
   CHECK(Has(d, DiagCode::kBundleInvalidValue,
             "tcc-run does not execute decision states inside a skill yet"));
+  CHECK(Has(d, DiagCode::kBundleUnreachableState, "no transition leads to state 'q' from 'a'"));
   CHECK_FALSE(d.bundle);
   Checked c = Check(
       Base(std::string("[") + kMove + "," + kFinal +
@@ -90,6 +99,7 @@ TEST_CASE("bundle: decision and command states are read, and refused before anyt
            R"([{"from": "a", "on": "reached", "to": "done"}])"));
   CHECK(Has(c, DiagCode::kBundleInvalidValue,
             "tcc-run does not execute command states inside a skill yet"));
+  CHECK(Has(c, DiagCode::kBundleUnreachableState, "no transition leads to state 'q' from 'a'"));
 }
 
 TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
@@ -98,6 +108,8 @@ TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
     Checked c = Check(Base(states, R"([{"from": "a", "on": "reached", "to": "dnoe"}])"));
     CHECK(Has(c, DiagCode::kBundleUnknownState,
               "unknown state 'dnoe' in 'to'; did you mean 'done'?"));
+    // The transition leads nowhere, so nothing leads to 'done'.
+    CHECK(Has(c, DiagCode::kBundleUnreachableState, "state 'done' from 'a'"));
     CHECK_FALSE(c.bundle);
   }
   SECTION("unknown atomic skill") {
@@ -145,8 +157,13 @@ TEST_CASE("bundle: semantic checks", "[runtime][bundle]") {
   }
   SECTION("a parameter taught at run time needs --teach") {
     std::string params = R"([{"name": "spot", "type": "pose", "teach": true}])";
-    CHECK(Has(Check(Base(states, "[]", params)), DiagCode::kTeachRequired, "run with --teach"));
-    CHECK_FALSE(Has(Check(Base(states, "[]", params), true), DiagCode::kTeachRequired, ""));
+    Checked plain = Check(Base(states, "[]", params));
+    CHECK(Has(plain, DiagCode::kTeachRequired, "run with --teach"));
+    CHECK(
+        Has(plain, DiagCode::kBundleUnreachableState, "state 'done' from 'a'"));  // no transitions
+    Checked teach = Check(Base(states, "[]", params), true);
+    CHECK_FALSE(Has(teach, DiagCode::kTeachRequired, ""));
+    CHECK(Has(teach, DiagCode::kBundleUnreachableState, "state 'done' from 'a'"));
   }
   SECTION("unknown references and duplicate names") {
     Checked c = Check(Base(

@@ -14,6 +14,8 @@
 #include "tcc/runtime/executor.h"
 #include "tcc/runtime/sim.h"
 
+#include "../diag_capture.h"
+
 namespace tcc::runtime::test {
 
 /// A file with \p text, unique per process and call (CTest runs cases in parallel).
@@ -35,7 +37,7 @@ struct Run {
   std::optional<pipeline::LoadedBundle> loaded;
   RunResult result;
   std::vector<Event> events;
-  DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   SourceManager sources;
 
   /// Events of a kind (and a path, when given), in order.

@@ -82,7 +82,7 @@ TEST_CASE("answers: lists per question kind, matched in order", "[runtime][opera
       "pauses: [{at: 1.5 s}, {state: t/b}]\n",
       ".yaml");
   tcc::SourceManager sources;
-  tcc::DiagnosticEngine diags;
+  tcc::testing::DiagCapture diags;
   std::optional<AnswersFile> a = tcc::pipeline::LoadAnswers(path, sources, diags);
   REQUIRE(a);
   CHECK(a->dialogs.size() == 2);
@@ -100,6 +100,7 @@ TEST_CASE("answers: lists per question kind, matched in order", "[runtime][opera
   CHECK_FALSE(tcc::pipeline::LoadAnswers(bad, sources, diags));
   CHECK(diags.Sorted().back().message.find("'maybe' is not one of continue, repeat, abort") !=
         std::string::npos);
+  diags.Expect(tcc::DiagCode::kRunnerInputInvalid, "'maybe' is not one of continue, repeat, abort");
 }
 
 TEST_CASE("inject: KIND@STATE[+SECONDS]", "[runtime][faults]") {
