@@ -1,6 +1,6 @@
 tcc_add_library(load
   SOURCES anchor_reader.cpp arbench.cpp document.cpp fuzzy_fis.cpp fuzzy_fis_rules.cpp fuzzy_fld.cpp fuzzy_fll.cpp
-          fuzzy_formula_parser.cpp fuzzy_parse.cpp fuzzy_rule_parser.cpp fuzzy_yaml.cpp json_tree.cpp
+          fuzzy_formula_parser.cpp fuzzy_parse.cpp fuzzy_rule_parser.cpp fuzzy_yaml.cpp json_reader.cpp json_tree.cpp
           mesh.cpp readers.cpp skill_reader.cpp teaching_masters.cpp teaching_parts.cpp
           schedule_reader.cpp teaching_reader.cpp teaching_states.cpp workflow_reader.cpp
           dispatch_reader.cpp fuzzy_files.cpp input_file.cpp stn_reader.cpp

@@ -8,6 +8,7 @@
 #include "tcc/support/strings.h"
 #include "tcc/support/utf8.h"
 
+#include "json_reader.h"
 #include "json_tree.h"
 
 namespace tcc::load {
@@ -189,6 +190,8 @@ std::optional<Node> ParseWithYamlCpp(const SourceManager& sources, FileId file,
   return out;
 }
 
+}  // namespace
+
 // YAML 1.2 and JSON text is Unicode; tcc reads UTF-8 (with or without a byte order mark) and
 // says where it is not, once, here: every writer after load may then assume valid UTF-8.
 bool CheckUtf8(const SourceManager& sources, FileId file, DiagnosticEngine& diags) {
@@ -211,8 +214,6 @@ bool CheckUtf8(const SourceManager& sources, FileId file, DiagnosticEngine& diag
                   " is not UTF-8; tcc reads UTF-8 text (was the file saved as Latin-1?)");
   return false;
 }
-
-}  // namespace
 
 std::optional<Node> ParseYaml(const SourceManager& sources, FileId file, DiagnosticEngine& diags,
                               const DocumentLimits& limits) {

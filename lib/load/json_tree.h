@@ -1,4 +1,5 @@
-// A fast located-tree builder for JSON text that is already known to be valid. Private to load.
+// The located tree of a JSON document (model::Node), one consumer of the JSON reader
+// (json_reader.h). Private to load.
 #pragma once
 
 #include <optional>
