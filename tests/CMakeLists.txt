@@ -28,6 +28,7 @@ tcc_unit_test(model
 tcc_unit_test(load
   unit/load/document_test.cpp
   unit/load/json_tree_test.cpp
+  unit/load/stn_reader_test.cpp
   unit/load/arbench_test.cpp
   unit/load/mesh_test.cpp
   unit/load/project_loader_test.cpp

@@ -199,6 +199,7 @@ std::optional<model::Stn> LoadStnFile(const std::string& path, SourceManager& so
     return std::nullopt;
   }
   FileId file = sources.AddBuffer(path, std::move(r.contents));
+  if (std::optional<model::Stn> stn = ReadWellFormedStn(sources, file)) return stn;
   std::optional<model::Node> root = load::ParseJson(sources, file, diags);
   if (!root) return std::nullopt;
   return ReadStn(*root, diags);
