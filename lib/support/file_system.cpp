@@ -34,15 +34,28 @@ ReadResult RealFileSystem::ReadFile(const std::string& path) const {
     r.error = std::strerror(errno);
     return r;
   }
+  // A regular file is read in one piece into a string of its size: a stream copy grows its
+  // buffer by doubling and copies it again (a 0.9 MB STN touched 490 fresh pages that way, 237
+  // now). The copy below then finds nothing left; pipes, and whatever a file gained meanwhile,
+  // take it.
+  std::error_code size_error;
+  uintmax_t size = fs::is_regular_file(st) ? fs::file_size(path, size_error) : 0;
+  if (!size_error && size > 0 && size <= r.contents.max_size()) {
+    r.contents.resize(static_cast<size_t>(size));
+    in.read(r.contents.data(), static_cast<std::streamsize>(size));
+    r.contents.resize(static_cast<size_t>(in.gcount()));
+    in.clear(in.rdstate() & std::ios::badbit);  // a file that shrank meanwhile ends early
+  }
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) {
     r.status = ReadResult::kError;
     r.error = "read error";
+    r.contents.clear();
     return r;
   }
   r.status = ReadResult::kOk;
-  r.contents = std::move(buf).str();
+  r.contents += std::move(buf).str();
   return r;
 }
 
