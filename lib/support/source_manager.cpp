@@ -12,14 +12,6 @@ FileId SourceManager::AddBuffer(std::string display_path, std::string contents) 
   auto file = std::make_unique<File>();
   file->path = std::move(display_path);
   file->contents = std::move(contents);
-  file->line_starts.push_back(0);
-  const std::string& text = file->contents;
-  for (size_t i = 0; i < text.size(); ++i) {
-    // \r\n, \n and a lone \r all end a line (YAML 1.2 and JSON agree on this).
-    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
-      file->line_starts.push_back(i + 1);
-    }
-  }
   files_.push_back(std::move(file));
   return static_cast<FileId>(files_.size());
 }
@@ -29,6 +21,20 @@ FileId SourceManager::Find(std::string_view display_path) const {
     if (files_[i]->path == display_path) return static_cast<FileId>(i + 1);
   }
   return kNoFile;
+}
+
+const std::vector<size_t>& SourceManager::LineStarts(const File& f) {
+  std::call_once(f.lines_made, [&f] {
+    const std::string& text = f.contents;
+    f.line_starts.push_back(0);
+    for (size_t i = 0; i < text.size(); ++i) {
+      // \r\n, \n and a lone \r all end a line (YAML 1.2 and JSON agree on this).
+      if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n'))) {
+        f.line_starts.push_back(i + 1);
+      }
+    }
+  });
+  return f.line_starts;
 }
 
 const SourceManager::File* SourceManager::Get(FileId id) const {
@@ -48,9 +54,11 @@ const std::string& SourceManager::contents(FileId id) const {
 
 std::string_view SourceManager::LineText(FileId id, uint32_t line) const {
   const File* f = Get(id);
-  if (!f || line == 0 || line > f->line_starts.size()) return {};
-  size_t begin = f->line_starts[line - 1];
-  size_t end = line < f->line_starts.size() ? f->line_starts[line] : f->contents.size();
+  if (!f || line == 0) return {};
+  const std::vector<size_t>& starts = LineStarts(*f);
+  if (line > starts.size()) return {};
+  size_t begin = starts[line - 1];
+  size_t end = line < starts.size() ? starts[line] : f->contents.size();
   std::string_view text(f->contents);
   text = text.substr(begin, end - begin);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
@@ -65,10 +73,11 @@ void SourceManager::OffsetToLineColumn(FileId id, size_t offset, uint32_t* line,
     return;
   }
   offset = std::min(offset, f->contents.size());
-  auto it = std::upper_bound(f->line_starts.begin(), f->line_starts.end(), offset);
-  size_t index = static_cast<size_t>(it - f->line_starts.begin()) - 1;
+  const std::vector<size_t>& starts = LineStarts(*f);
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  size_t index = static_cast<size_t>(it - starts.begin()) - 1;
   *line = static_cast<uint32_t>(index + 1);
-  *column = static_cast<uint32_t>(offset - f->line_starts[index] + 1);
+  *column = static_cast<uint32_t>(offset - starts[index] + 1);
 }
 
 }  // namespace tcc

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,9 +34,13 @@ class SourceManager {
   struct File {
     std::string path;
     std::string contents;
-    std::vector<size_t> line_starts;  // byte offset of each line
+    // The byte offset of each line, made on first use: most files are read without an error,
+    // and the table of a large one costs more than reading it (77k lines, 0.6 MB, for 1 MB).
+    mutable std::vector<size_t> line_starts;
+    mutable std::once_flag lines_made;
   };
   const File* Get(FileId id) const;
+  static const std::vector<size_t>& LineStarts(const File& f);
   std::vector<std::unique_ptr<File>> files_;
 };
 
