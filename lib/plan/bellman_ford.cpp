@@ -112,15 +112,19 @@ class SubtreeBellmanFord {
     return cycle;
   }
 
+  // A ring buffer of at most n events (queued_ keeps each in it once); it wraps by comparison,
+  // not by a division on every push and pop.
   void Push(int v) {
     queued_[v] = 1;
-    queue_[(first_ + count_) % queue_.size()] = v;
+    size_t at = first_ + count_;
+    if (at >= queue_.size()) at -= queue_.size();
+    queue_[at] = v;
     ++count_;
   }
 
   int Pop() {
     int v = queue_[first_];
-    first_ = (first_ + 1) % queue_.size();
+    if (++first_ == queue_.size()) first_ = 0;
     --count_;
     queued_[v] = 0;
     return v;

@@ -9,31 +9,38 @@ namespace tcc::plan {
 
 namespace {
 
+// Calls fn on the distance edges of \p constraints in constraint order (each one's upper
+// bound, then its lower bound).
+template <typename Fn>
+void ForEachEdge(std::span<const TickConstraint> constraints, Fn fn) {
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    const TickConstraint& c = constraints[i];
+    int index = static_cast<int>(i);
+    if (c.max != kInfinity) fn(DistanceEdge{c.from, c.to, c.max, index, true});
+    if (c.min != -kInfinity) fn(DistanceEdge{c.to, c.from, -c.min, index, false});
+  }
+}
+
 // Counting sort of the edges by one endpoint: stable, so constraint order is kept per event.
-void GroupBy(const std::vector<DistanceEdge>& edges, int n, bool by_from,
+// The edges are generated again for each pass rather than kept in a list of their own.
+void GroupBy(std::span<const TickConstraint> constraints, int n, bool by_from,
              std::vector<DistanceEdge>* grouped, std::vector<size_t>* begin) {
   begin->assign(static_cast<size_t>(n) + 1, 0);
-  for (const DistanceEdge& e : edges) ++(*begin)[(by_from ? e.from : e.to) + 1];
+  ForEachEdge(constraints,
+              [&](const DistanceEdge& e) { ++(*begin)[(by_from ? e.from : e.to) + 1]; });
   for (int v = 0; v < n; ++v) (*begin)[v + 1] += (*begin)[v];
   std::vector<size_t> next(begin->begin(), begin->end() - 1);
-  grouped->resize(edges.size());
-  for (const DistanceEdge& e : edges) (*grouped)[next[by_from ? e.from : e.to]++] = e;
+  grouped->resize(begin->back());
+  ForEachEdge(constraints,
+              [&](const DistanceEdge& e) { (*grouped)[next[by_from ? e.from : e.to]++] = e; });
 }
 
 }  // namespace
 
 DistanceGraph::DistanceGraph(int event_count, std::span<const TickConstraint> constraints)
     : event_count_(event_count) {
-  std::vector<DistanceEdge> edges;
-  edges.reserve(constraints.size() * 2);
-  for (size_t i = 0; i < constraints.size(); ++i) {
-    const TickConstraint& c = constraints[i];
-    int index = static_cast<int>(i);
-    if (c.max != kInfinity) edges.push_back({c.from, c.to, c.max, index, true});
-    if (c.min != -kInfinity) edges.push_back({c.to, c.from, -c.min, index, false});
-  }
-  GroupBy(edges, event_count, /*by_from=*/true, &edges_, &out_begin_);
-  GroupBy(edges, event_count, /*by_from=*/false, &reversed_, &in_begin_);
+  GroupBy(constraints, event_count, /*by_from=*/true, &edges_, &out_begin_);
+  GroupBy(constraints, event_count, /*by_from=*/false, &reversed_, &in_begin_);
 }
 
 std::span<const DistanceEdge> DistanceGraph::Out(int v) const {
