@@ -2,7 +2,10 @@
 // located tree of a 10,001-event STN is ~26 MB of nodes; building and walking it was most of
 // `tcc stn solve`'s time. Anything this reader does not accept outright goes through the tree
 // and ReadStn, which say what is wrong, so there is one place for the STN's diagnostics.
-#include <unordered_map>
+#include <algorithm>
+#include <functional>
+#include <string_view>
+#include <vector>
 
 #include "tcc/load/stn.h"
 #include "tcc/support/number_format.h"
@@ -13,11 +16,79 @@ namespace tcc::load {
 
 namespace {
 
+// Event names to their indices: open addressing over the names already in the STN, 8 bytes a
+// slot (a std::unordered_map spends a 64-byte node and a copy of the name on each event).
+class EventIndex {
+ public:
+  explicit EventIndex(const std::vector<model::StnEvent>& events) : events_(events) {}
+
+  /// The index of the event named \p name, or -1.
+  int Find(std::string_view name) const {
+    if (slots_.empty()) return -1;
+    uint32_t hash = Hash(name);
+    for (size_t i = hash & Mask();; i = (i + 1) & Mask()) {
+      const Slot& s = slots_[i];
+      if (s.event < 0) return -1;
+      if (s.hash == hash && events_[s.event].name == name) return s.event;
+    }
+  }
+
+  /// Adds \p event (already in the STN) under its name; false if the name has an index.
+  bool Insert(int event) {
+    if (2 * (count_ + 1) > slots_.size()) Grow();
+    const std::string& name = events_[event].name;
+    uint32_t hash = Hash(name);
+    for (size_t i = hash & Mask();; i = (i + 1) & Mask()) {
+      Slot& s = slots_[i];
+      if (s.event < 0) {
+        s = {hash, event};
+        ++count_;
+        return true;
+      }
+      if (s.hash == hash && events_[s.event].name == name) return false;
+    }
+  }
+
+ private:
+  struct Slot {
+    uint32_t hash = 0;
+    int event = -1;
+  };
+
+  static uint32_t Hash(std::string_view name) {
+    return static_cast<uint32_t>(std::hash<std::string_view>()(name));
+  }
+  size_t Mask() const { return slots_.size() - 1; }
+
+  void Grow() {
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(std::max<size_t>(64, old.size() * 2), Slot{});
+    for (const Slot& s : old) {
+      if (s.event < 0) continue;
+      size_t i = s.hash & Mask();
+      while (slots_[i].event >= 0) i = (i + 1) & Mask();
+      slots_[i] = s;
+    }
+  }
+
+  const std::vector<model::StnEvent>& events_;
+  std::vector<Slot> slots_;  // a power of two, at most half full
+  size_t count_ = 0;
+};
+
 // Each event either moves to the next state or returns false: "not an STN ReadStn would take
 // without a word".
 class StnBuilder : public JsonHandler {
  public:
-  explicit StnBuilder(FileId file) : file_(file) {}
+  StnBuilder(FileId file, std::string_view text) : file_(file) {
+    // Upper bounds from the text, so the lists never move while they fill: a constraint is an
+    // object of at least 21 bytes ({"from":"a","to":"b"}), an event a string of at least 3
+    // ("a"). Capacity beyond the actual counts is never touched, so it takes no memory.
+    size_t objects = static_cast<size_t>(std::count(text.begin(), text.end(), '{'));
+    size_t quotes = static_cast<size_t>(std::count(text.begin(), text.end(), '"'));
+    stn_.constraints.reserve(std::min(objects, text.size() / 21));
+    stn_.events.reserve(std::min(quotes / 2, text.size() / 3));
+  }
 
   /// The STN once the whole document was read; nullopt when it was not a complete one.
   std::optional<model::Stn> Take() {
@@ -31,9 +102,9 @@ class StnBuilder : public JsonHandler {
     state_ = State::kConstraint;
     if (field_ == Field::kFrom || field_ == Field::kTo) {
       if (kind != JsonScalar::kString) return false;
-      auto it = index_.find(std::string(text));
-      if (it == index_.end()) return false;
-      (field_ == Field::kFrom ? from_ : to_) = it->second;
+      int event = index_.Find(text);
+      if (event < 0) return false;
+      (field_ == Field::kFrom ? from_ : to_) = event;
       return true;
     }
     double value = field_ == Field::kMin ? -model::kStnUnbounded : model::kStnUnbounded;
@@ -142,10 +213,8 @@ class StnBuilder : public JsonHandler {
 
   bool AddEvent(JsonScalar kind, std::string_view name, const JsonSpot& at) {
     if (kind != JsonScalar::kString || name.empty()) return false;
-    auto [it, inserted] = index_.emplace(name, static_cast<int>(stn_.events.size()));
-    if (!inserted) return false;
-    stn_.AddEvent(it->first, JsonLoc(file_, at));
-    return true;
+    int event = stn_.AddEvent(std::string(name), JsonLoc(file_, at));
+    return index_.Insert(event);  // a name listed twice is left to ReadStn
   }
 
   FileId file_;
@@ -153,14 +222,14 @@ class StnBuilder : public JsonHandler {
   Field field_ = Field::kFrom;
   int from_ = -1, to_ = -1;
   model::Stn stn_;
-  std::unordered_map<std::string, int> index_;
+  EventIndex index_{stn_.events};
 };
 
 }  // namespace
 
 std::optional<model::Stn> ReadWellFormedStn(const SourceManager& sources, FileId file) {
   DiagnosticEngine quiet;  // whatever the reader would say, ParseJson says it again
-  StnBuilder builder(file);
+  StnBuilder builder(file, sources.contents(file));
   if (!CheckUtf8(sources, file, quiet) || !ReadJson(sources, file, quiet, {}, builder) ||
       quiet.size() > 0) {
     return std::nullopt;
