@@ -19,6 +19,9 @@ StnSolveOutput RunStnSolve(const std::string& path, const StnSolveOptions& optio
   bool json = options.format == StnOutputFormat::kJson;
   if (!out.consistent || !options.dispatchable) {
     model::StnSolution solution = plan::StnSolutionOf(*stn, solved->schedule);
+    // The graph and the schedule in ticks are done with; the writer's text reuses their memory
+    // (fresh pages are what a large STN spends most of its time on).
+    solved.reset();
     out.text = json ? emit::StnSolutionJson(*stn, solution) : emit::StnSolutionText(*stn, solution);
   } else if (stn->events.size() > options.dispatchable_limit) {
     out.loaded = false;  // nothing to print: the request itself cannot be served
