@@ -1,5 +1,7 @@
 #include "tcc/support/utf8.h"
 
+#include <cstdint>
+#include <cstring>
 #include <string_view>
 
 namespace tcc {
@@ -38,6 +40,15 @@ size_t SequenceLength(std::string_view s, size_t i) {
 
 size_t FirstInvalidUtf8(std::string_view text) {
   for (size_t i = 0; i < text.size();) {
+    // Runs of ASCII, the common case, are checked eight bytes at a time.
+    if (i + 8 <= text.size()) {
+      uint64_t word;
+      std::memcpy(&word, text.data() + i, 8);
+      if ((word & 0x8080808080808080ull) == 0) {
+        i += 8;
+        continue;
+      }
+    }
     size_t n = SequenceLength(text, i);
     if (n == 0) return i;
     i += n;
