@@ -403,6 +403,10 @@ class JsonReader {
   }
 
   static void AppendPointer(const std::string& key, std::string* path) {
+    if (std::none_of(key.begin(), key.end(), [](char c) { return c == '~' || c == '/'; })) {
+      *path += key;  // the common case: nothing to escape
+      return;
+    }
     for (char c : key) {
       if (c == '~') {
         *path += "~0";

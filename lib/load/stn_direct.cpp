@@ -84,8 +84,11 @@ class StnBuilder : public JsonHandler {
     // Upper bounds from the text, so the lists never move while they fill: a constraint is an
     // object of at least 21 bytes ({"from":"a","to":"b"}), an event a string of at least 3
     // ("a"). Capacity beyond the actual counts is never touched, so it takes no memory.
-    size_t objects = static_cast<size_t>(std::count(text.begin(), text.end(), '{'));
-    size_t quotes = static_cast<size_t>(std::count(text.begin(), text.end(), '"'));
+    size_t objects = 0, quotes = 0;
+    for (char c : text) {
+      objects += c == '{';
+      quotes += c == '"';
+    }
     stn_.constraints.reserve(std::min(objects, text.size() / 21));
     stn_.events.reserve(std::min(quotes / 2, text.size() / 3));
   }
