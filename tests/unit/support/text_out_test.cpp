@@ -104,6 +104,10 @@ TEST_CASE("UTF-8 validation follows RFC 3629", "[support]") {
   CHECK(FirstInvalidUtf8("\xC3\xA9\xE2\x82\xAC\xF0\x9F\x94\xA9\xF4\x8F\xBF\xBF") ==
         std::string_view::npos);
   CHECK(FirstInvalidUtf8("ab\xFF") == 2);
+  // Past and inside the eight-byte ASCII steps.
+  CHECK(FirstInvalidUtf8("01234567\xFF") == 8);
+  CHECK(FirstInvalidUtf8("0123456789abcd\xFFxxxxxxxx") == 14);
+  CHECK(FirstInvalidUtf8("01234567\xC3\xA9 89abcdef\xC3") == 19);
   CHECK(FirstInvalidUtf8("\xC0\xAF") == 0);          // overlong '/'
   CHECK(FirstInvalidUtf8("\xE0\x80\xAF") == 0);      // overlong
   CHECK(FirstInvalidUtf8("x\xED\xA0\x80") == 1);     // a surrogate
