@@ -101,6 +101,7 @@ class JsonReader {
     return handler_.Scalar(number ? JsonScalar::kNumber : JsonScalar::kBoolean, token, at);
   }
 
+  // RFC 8259 section 6: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?, kept as written.
   bool Number() {
     size_t start = pos_;
     auto digits = [&] {
