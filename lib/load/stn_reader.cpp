@@ -2,8 +2,8 @@
 #include <unordered_map>
 
 #include "tcc/load/document.h"
+#include "tcc/load/input_file.h"
 #include "tcc/load/stn.h"
-#include "tcc/support/file_system.h"
 #include "tcc/support/json_out.h"
 #include "tcc/support/strings.h"
 
@@ -190,15 +190,8 @@ std::optional<model::Stn> ReadStn(const model::Node& root, DiagnosticEngine& dia
 
 std::optional<model::Stn> LoadStnFile(const std::string& path, SourceManager& sources,
                                       DiagnosticEngine& diags) {
-  RealFileSystem fs;
-  ReadResult r = fs.ReadFile(path);
-  if (r.status != ReadResult::kOk) {
-    diags.Report(r.status == ReadResult::kIsDirectory ? DiagCode::kInputIsDirectory
-                                                      : DiagCode::kInputUnreadable,
-                 SourceLoc{}, "cannot read " + Quote(path) + ": " + r.error);
-    return std::nullopt;
-  }
-  FileId file = sources.AddBuffer(path, std::move(r.contents));
+  FileId file = ReadInputFile(path, sources, diags);
+  if (file == kNoFile) return std::nullopt;
   if (std::optional<model::Stn> stn = ReadWellFormedStn(sources, file)) return stn;
   std::optional<model::Node> root = load::ParseJson(sources, file, diags);
   if (!root) return std::nullopt;
