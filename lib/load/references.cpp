@@ -70,6 +70,32 @@ void ResolveFeatureRef(LoaderState& s, model::FeatureRef& ref, bool needs_featur
   ref.part_index = index;
 }
 
+// hold keeps its part where it is and recognize only looks at it; the others carry it.
+bool TaskMovesItsPart(TaskType type) {
+  switch (type) {
+    case TaskType::kInsert:
+    case TaskType::kScrew:
+    case TaskType::kPlace:
+    case TaskType::kPress:
+    case TaskType::kPickAndPlace:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// A fixed part stays at its assembled pose for the whole program: the simulator never moves
+// it, so a task that carries it would "succeed" without assembling anything.
+void ReportMovesFixed(LoaderState& s, const Task& task, const Part& part) {
+  std::string msg = "task " + Quote(task.name) + " moves part " + Quote(part.name) + " (its " +
+                    task.moving_role + "), which is declared 'fixed: true'";
+  if (task.type == TaskType::kInsert || task.type == TaskType::kScrew)
+    msg += "; tcc cannot yet move the hole's part onto a fixed " +
+           std::string(task.type == TaskType::kScrew ? "screw" : "peg");
+  Diagnostic& d = s.diags.Report(DiagCode::kMovesFixedPart, task.moving.loc, msg);
+  d.notes.push_back({part.loc, "part " + Quote(part.name) + " is defined here"});
+}
+
 }  // namespace
 
 void ResolveReferences(LoaderState& s) {
@@ -91,6 +117,10 @@ void ResolveReferences(LoaderState& s) {
         task.moving.part_index == task.target->part_index) {
       s.diags.Report(DiagCode::kSelfReference, task.target->loc,
                      what + " relates part " + Quote(task.moving.part) + " to itself");
+    }
+    if (task.moving.valid() && project.parts[task.moving.part_index].fixed &&
+        TaskMovesItsPart(task.type)) {
+      ReportMovesFixed(s, task, project.parts[task.moving.part_index]);
     }
     if (task.type == TaskType::kToolChange && !task.tool.empty()) {
       std::vector<std::string> tool_names;
