@@ -217,9 +217,10 @@ class TaskInference {
       diags_.Report(DiagCode::kInterferenceFit, task.moving.loc,
                     "peg " + Quote(peg.name) + " (diameter " + FormatSignificant(d_peg * 1000, 6) +
                         " mm) is larger than hole " + Quote(hole.name) + " (" +
-                        FormatSignificant(d_hole * 1000, 6) +
-                        " mm); the sweeps treat the fit as intended, but the part cannot be "
-                        "inserted as designed");
+                        FormatSignificant(d_hole * 1000, 6) + " mm): an " +
+                        std::string(model::TaskTypeName(task.type)) +
+                        " task cannot assemble it; make it 'type: press' for an interference "
+                        "fit, or check the features");
     }
   }
 
