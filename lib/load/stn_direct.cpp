@@ -3,8 +3,8 @@
 // `tcc stn solve`'s time. Anything this reader does not accept outright goes through the tree
 // and ReadStn, which say what is wrong, so there is one place for the STN's diagnostics.
 #include <algorithm>
-#include <functional>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "tcc/load/stn.h"
@@ -16,64 +16,24 @@ namespace tcc::load {
 
 namespace {
 
-// Event names to their indices: open addressing over the names already in the STN, 8 bytes a
-// slot (a std::unordered_map spends a 64-byte node and a copy of the name on each event).
+// Event names to their indices. The keys view the names held in the STN's own event list,
+// which is reserved up front (StnBuilder) and so never moves while the file is read.
 class EventIndex {
  public:
   explicit EventIndex(const std::vector<model::StnEvent>& events) : events_(events) {}
 
   /// The index of the event named \p name, or -1.
   int Find(std::string_view name) const {
-    if (slots_.empty()) return -1;
-    uint32_t hash = Hash(name);
-    for (size_t i = hash & Mask();; i = (i + 1) & Mask()) {
-      const Slot& s = slots_[i];
-      if (s.event < 0) return -1;
-      if (s.hash == hash && events_[s.event].name == name) return s.event;
-    }
+    auto it = index_.find(name);
+    return it == index_.end() ? -1 : it->second;
   }
 
   /// Adds \p event (already in the STN) under its name; false if the name has an index.
-  bool Insert(int event) {
-    if (2 * (count_ + 1) > slots_.size()) Grow();
-    const std::string& name = events_[event].name;
-    uint32_t hash = Hash(name);
-    for (size_t i = hash & Mask();; i = (i + 1) & Mask()) {
-      Slot& s = slots_[i];
-      if (s.event < 0) {
-        s = {hash, event};
-        ++count_;
-        return true;
-      }
-      if (s.hash == hash && events_[s.event].name == name) return false;
-    }
-  }
+  bool Insert(int event) { return index_.emplace(events_[event].name, event).second; }
 
  private:
-  struct Slot {
-    uint32_t hash = 0;
-    int event = -1;
-  };
-
-  static uint32_t Hash(std::string_view name) {
-    return static_cast<uint32_t>(std::hash<std::string_view>()(name));
-  }
-  size_t Mask() const { return slots_.size() - 1; }
-
-  void Grow() {
-    std::vector<Slot> old = std::move(slots_);
-    slots_.assign(std::max<size_t>(64, old.size() * 2), Slot{});
-    for (const Slot& s : old) {
-      if (s.event < 0) continue;
-      size_t i = s.hash & Mask();
-      while (slots_[i].event >= 0) i = (i + 1) & Mask();
-      slots_[i] = s;
-    }
-  }
-
   const std::vector<model::StnEvent>& events_;
-  std::vector<Slot> slots_;  // a power of two, at most half full
-  size_t count_ = 0;
+  std::unordered_map<std::string_view, int> index_;
 };
 
 // Each event either moves to the next state or returns false: "not an STN ReadStn would take
