@@ -225,8 +225,7 @@ BuiltBundle BuildBundle(const BundleInput& in) {
           {step.task, step.agent, step.start_lo, step.start_hi, step.end_lo, step.end_hi});
     }
   }
-  b.robot.home = model::Pose::FromRpy(model::Vec3(0.3, 0, 0.4), M_PI, 0, 0);
-  b.robot.tool_frame = model::Pose{};
+  b.robot = bundle::Robot{};  // the home pose lib/motion plans the first transfer from
   b.robot.max_speed = 1.0;
   b.robot.max_acceleration = 2.0;
   b.robot.max_force = 150.0;

@@ -132,6 +132,12 @@ json StateJson(const bundle::State& s) {
     j["model_actions"] = acts;
   }
   if (!s.exit_calls.empty()) j["exit"] = CallsJson(s.exit_calls);
+  if (s.transfer) j["transfer"] = true;
+  if (!s.via.empty()) {
+    json via = json::array();
+    for (const model::Pose& p : s.via) via.push_back(PoseJson(p));
+    j["via"] = via;
+  }
   if (!s.preconditions.empty()) j["preconditions"] = ConditionsJson(s.preconditions);
   if (!s.postconditions.empty()) j["postconditions"] = ConditionsJson(s.postconditions);
   if (s.kind == K::kBlock && s.fsm) j["fsm"] = FsmJson(*s.fsm);

@@ -25,6 +25,9 @@ std::string PoseLiteral(const model::Pose& p) {
          ", " + Num(rv.x()) + ", " + Num(rv.y()) + ", " + Num(rv.z()) + "]";
 }
 
+// The blend radius at a planned transfer's via poses (m): at most the planner's clearance.
+constexpr double kTransferBlend = 0.005;
+
 std::string Literal(const Value& v) {
   switch (v.type.kind) {
     case model::ValueKind::kBool:
@@ -463,6 +466,23 @@ class ProgramWriter {
     bool ok = true;
     auto c = [&](const char* param) { return Config(inst, s, param, &ok); };
     std::string call;
+    if (a->name == "move_cartesian" && !s.via.empty()) {
+      // A planned transfer (spec/motion.md): through its via poses, blending at each by at
+      // most the planner's 5 mm clearance, so the blended path keeps clear of what it avoids.
+      auto goal = s.config.find("goal");
+      for (size_t i = 0; i < s.via.size(); ++i) {
+        // Blend by less than half the shorter neighbouring segment, so blends do not overlap.
+        double shortest = kTransferBlend / 0.4;
+        if (i > 0) shortest = std::min(shortest, (s.via[i].position - s.via[i - 1].position).norm());
+        if (i + 1 < s.via.size())
+          shortest = std::min(shortest, (s.via[i + 1].position - s.via[i].position).norm());
+        else if (goal != s.config.end() && goal->second.constant)
+          shortest =
+              std::min(shortest, (goal->second.constant->pose.position - s.via[i].position).norm());
+        out_ += "      movel(" + PoseLiteral(s.via[i]) + ", a=" + c("acceleration") +
+                ", v=" + c("speed") + ", r=" + Num(0.4 * shortest) + ")\n";
+      }
+    }
     if (a->name == "move_cartesian")
       call = "tcc_move(" + c("goal") + ", " + c("speed") + ", " + c("acceleration") + ", " +
              c("timeout") + ")";

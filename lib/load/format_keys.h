@@ -83,7 +83,8 @@ inline constexpr const char* kTransitionTargetKeys[] = {"to", "calls", "configur
 inline constexpr const char* kTransitionCallKeys[] = {"call", "args"};
 inline constexpr const char* kSkillStateKeys[] = {"kind",    "call",          "args",    "next",
                                                   "exits",   "condition",     "then",    "else",
-                                                  "outcome", "model_actions", "display", "layout"};
+                                                  "outcome", "model_actions", "display", "layout",
+                                                  "transfer"};
 inline constexpr const char* kModelActionKeys[] = {"action", "model", "target"};
 inline constexpr const char* kSkillKeys[] = {"description", "display",     "keywords", "images",
                                              "files",       "initialize",  "params",   "models",

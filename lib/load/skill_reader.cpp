@@ -248,6 +248,7 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill,
   }
   if (const Node* o = map.Get("outcome")) ReadString(*o, "outcome", &n.outcome, diags);
   if (const Node* d = map.Get("display")) ReadString(*d, "display", &n.display_name, diags);
+  if (const Node* t = map.Get("transfer")) ReadBool(*t, "transfer", &n.transfer, diags);
   if (const Node* l = map.Get("layout")) ReadNumberList(*l, "layout", &n.layout, diags);
   if (const Node* acts = map.Get("model_actions")) {
     if (!acts->is_sequence()) {

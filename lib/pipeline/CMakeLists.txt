@@ -2,5 +2,5 @@
 tcc_add_library(pipeline
   SOURCES anchor_project.cpp check.cpp compile.cpp fuzzy.cpp infer.cpp plan.cpp resolve.cpp run.cpp
           schedule.cpp stn_solve.cpp contexts.cpp teaching.cpp
-  PUBLIC_DEPS tcc::emit tcc::geometry tcc::infer tcc::load tcc::model tcc::plan tcc::resolve tcc::runtime
+  PUBLIC_DEPS tcc::emit tcc::geometry tcc::infer tcc::load tcc::model tcc::motion tcc::plan tcc::resolve tcc::runtime
               tcc::support)

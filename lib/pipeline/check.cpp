@@ -1,6 +1,9 @@
 // CheckProject: the stages `tcc check` and `tcc compile` share, in pipeline order.
 #include "tcc/pipeline/check.h"
 
+#include <algorithm>
+#include <set>
+
 #include "tcc/infer/assembly_graphs.h"
 #include "tcc/pipeline/anchor.h"
 #include "tcc/plan/anchor.h"
@@ -12,6 +15,51 @@ namespace {
 
 std::string Count(size_t n, const std::string& what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// The instances in the order they run: with a workflow, the program's order; else the plan's
+// (its schedule), then the instances the plan does not schedule.
+std::vector<std::string> RunOrder(const model::ResolvedProgram& program,
+                                  const std::optional<model::Schedule>& schedule) {
+  std::vector<std::string> order;
+  if (!program.workflow.present && schedule) {
+    for (const model::ScheduledTask& t : schedule->tasks) {
+      for (const model::TaskInstance& i : program.instances) {
+        if (i.task == t.name) {
+          order.push_back(i.path);
+          break;
+        }
+      }
+    }
+  }
+  for (const model::TaskInstance& i : program.instances) {
+    if (std::find(order.begin(), order.end(), i.path) == order.end()) order.push_back(i.path);
+  }
+  return order;
+}
+
+// The instances a human agent does (the schedule's assignment, else the task's `agent:`).
+std::set<std::string> ByHuman(const model::Project& project,
+                              const model::ResolvedProgram& program,
+                              const std::optional<model::Schedule>& schedule) {
+  auto human = [&](const std::string& agent) {
+    for (const model::Agent& a : project.cell.agents) {
+      if (a.name == agent) return a.kind == model::Agent::Kind::kHuman;
+    }
+    return false;
+  };
+  std::set<std::string> out;
+  for (const model::TaskInstance& i : program.instances) {
+    if (i.task.empty()) continue;
+    std::string agent = project.tasks[project.FindTask(i.task)].agent;
+    if (schedule) {
+      for (const model::ScheduledTask& t : schedule->tasks) {
+        if (t.name == i.task) agent = t.agent;
+      }
+    }
+    if (human(agent)) out.insert(i.path);
+  }
+  return out;
 }
 
 }  // namespace
@@ -81,6 +129,15 @@ CheckedProject CheckProject(const std::string& path, const CheckOptions& options
     c.program = resolve::ResolveProgram(*c.analyzed.analysis.project,
                                         c.analyzed.contexts.ForResolve(), ro, diags);
     c.stopped = options.stop_after == StopAfter::kResolve;
+    c.order = RunOrder(*c.program, c.schedule);
+    // The transfers (spec/motion.md): planned in the cell as it is at each step.
+    if (!c.stopped && options.plan_transfers && options.report_assembly && !errors()) {
+      motion::TransferOptions to;
+      to.planner = options.planner;
+      to.by_human = ByHuman(*c.analyzed.analysis.project, *c.program, c.schedule);
+      c.transfers = motion::PlanTransfers(*c.analyzed.analysis.project, *c.program, c.order, to,
+                                          diags);
+    }
   }
   return finish();
 }

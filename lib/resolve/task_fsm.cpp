@@ -256,6 +256,7 @@ class TaskFsmBuilder {
     if (atomic->name == "wait_user") return Dialog(n, std::move(s));
     s.kind = bundle::State::Kind::kSkill;
     s.skill = atomic->name;
+    s.transfer = n.transfer;
     Scope config_symbols;
     for (const model::ParamDecl& p : atomic->params) {
       const model::Argument* given = nullptr;

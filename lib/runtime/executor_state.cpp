@@ -159,6 +159,7 @@ Outcome Executor::RunActivity(const State& s, const std::string& path, const Con
   a.target = task_->target;
   a.path = path;
   a.hand = TaskHand();
+  a.via = s.via;
   BeginResult begun = backend_.Begin(a);
   if (!begun.started()) {
     Emit(Event(now(), "error").Text("path", path).Text("message", begun.error));

@@ -42,7 +42,7 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
   ObjReader o(r_, n,
               {"name", "kind", "skill", "config", "monitors", "outcome", "dialog", "exit",
                "preconditions", "postconditions", "fsm", "description", "model_actions", "command",
-               "args", "condition", "then", "else"});
+               "args", "condition", "then", "else", "transfer", "via"});
   if (!o.ok()) return;
   s->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &s->name);
@@ -103,6 +103,10 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
     for (const Node& item : v->items) Monitor(item, &s->monitors.emplace_back());
   }
   if (const Node* v = o.Get("exit")) Calls(*v, &s->exit_calls);
+  if (const Node* v = o.Get("transfer")) r_.Bool(*v, &s->transfer);
+  if (const Node* v = o.Get("via"); v && r_.ExpectSequence(*v)) {
+    for (const Node& item : v->items) r_.Pose(item, &s->via.emplace_back());
+  }
   if (const Node* v = o.Get("preconditions"))
     Conditions(*v, &s->preconditions, "precondition_failed");
   if (const Node* v = o.Get("postconditions"))

@@ -82,4 +82,36 @@ model::Vec3 CartesianMove::Velocity(double t) const {
   return FractionRate(t) * (goal_.position - start_.position);
 }
 
+PathMove::PathMove(const model::Pose& start, const std::vector<model::Pose>& via,
+                   const model::Pose& goal, double v_max, double a_max, double w_max,
+                   double alpha_max) {
+  model::Pose from = start;
+  auto add = [&](const model::Pose& to) {
+    starts_.push_back(duration_);
+    legs_.emplace_back(from, to, v_max, a_max, w_max, alpha_max);
+    duration_ += legs_.back().duration();
+    from = to;
+  };
+  for (const model::Pose& p : via) add(p);
+  add(goal);
+}
+
+size_t PathMove::Leg(double t) const {
+  size_t i = 0;
+  while (i + 1 < legs_.size() && t >= starts_[i + 1]) ++i;
+  return i;
+}
+
+model::Pose PathMove::At(double t) const {
+  if (legs_.empty()) return model::Pose{};
+  size_t i = Leg(t);
+  return legs_[i].At(t - starts_[i]);
+}
+
+model::Vec3 PathMove::Velocity(double t) const {
+  if (legs_.empty()) return model::Vec3::Zero();
+  size_t i = Leg(t);
+  return legs_[i].Velocity(t - starts_[i]);
+}
+
 }  // namespace tcc::runtime

@@ -2,6 +2,8 @@
 // acceleration limits), rotations interpolated on the same normalised profile.
 #pragma once
 
+#include <vector>
+
 #include "tcc/model/pose.h"
 
 namespace tcc::runtime {
@@ -36,6 +38,24 @@ class CartesianMove {
   model::Pose start_, goal_;
   Trapezoid profile_;
   double scale_ = 1;  // the profile's distance per unit of fraction
+  double duration_ = 0;
+};
+
+/// A move through planned via poses to a goal (a transfer, spec/motion.md): one CartesianMove
+/// per leg, each starting where the last one stopped. Without via poses, one CartesianMove.
+class PathMove {
+ public:
+  PathMove() = default;
+  PathMove(const model::Pose& start, const std::vector<model::Pose>& via, const model::Pose& goal,
+           double v_max, double a_max, double w_max, double alpha_max);
+  model::Pose At(double t) const;
+  model::Vec3 Velocity(double t) const;
+  double duration() const { return duration_; }
+
+ private:
+  size_t Leg(double t) const;  // the leg that runs at time t
+  std::vector<CartesianMove> legs_;
+  std::vector<double> starts_;  // each leg's start time
   double duration_ = 0;
 };
 

@@ -137,7 +137,7 @@ BeginResult SimBackend::Begin(const Activity& a) {
     double acc = std::min(Num(a, "acceleration", rb.max_acceleration), rb.max_acceleration);
     if (speed <= 0 || acc <= 0)
       return BeginResult::Rejected("speed and acceleration must be positive");
-    move_ = CartesianMove(s_.tcp, *goal, speed, acc, k_.angular_speed, k_.angular_acceleration);
+    move_ = PathMove(s_.tcp, a.via, *goal, speed, acc, k_.angular_speed, k_.angular_acceleration);
     goal_ = goal;
     threshold_ = Num(a, "force_threshold", 0);
     Pose frame = PoseOf(a, "task_frame").value_or(Pose{});

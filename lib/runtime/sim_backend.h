@@ -90,7 +90,7 @@ class SimBackend : public Backend {
   model::Vec3 start_position_ = model::Vec3::Zero();
   model::Vec3 vel_ = model::Vec3::Zero();
   std::optional<model::Pose> goal_;
-  CartesianMove move_;
+  PathMove move_;
   bool guarded_ = false;
   double threshold_ = 0;
   model::Vec3 axis_ = model::Vec3::UnitZ();  // guarded: the force axis; force skills: task z

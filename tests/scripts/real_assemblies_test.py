@@ -75,8 +75,9 @@ def plan_graph(p, kind):
         return r, None, None
 
 
-def sequence_count(p):
-    r = run(TCC, "plan", "-q", "--sequences", "count", "--format", "json", "workflow.yaml", cwd=p.dir)
+def sequence_count(p, *extra):
+    r = run(TCC, "plan", "-q", "--sequences", "count", "--format", "json", *extra, "workflow.yaml",
+            cwd=p.dir)
     try:
         return json.loads(r.stdout)["sequences"]
     except (ValueError, KeyError):
@@ -466,15 +467,169 @@ def ikea_table(root, data):
     expect("ikea table: the contacts found are exactly the dataset's weld pairs", links == welds, (links, welds))
 
     write(0.00365)
-    through_everything(p, "ikea table (legs lowered)", max_error=1e-3)
+    # As the dataset stands the table, the legs go in from below and end 41 mm under the floor:
+    # every leg's transfer ends under the table (ikea_upside_down assembles it as people do).
+    c = p.check()
+    below = [d for d in diagnostics(c.stderr) if d[3] == "TCC1071"]
+    expect("ikea table (legs lowered, standing): one below-the-table error per leg, at its task",
+           c.returncode == 1 and len(below) == 4 and "below the table" in c.stderr and
+           all(d[0] == line_of(open(os.path.join(p.dir, "workflow.yaml")).read(), f"attach_leg{i + 1}:")
+               for i, d in enumerate(sorted(below))), c.stderr[:3000])
     r, data, _ = plan_graph(p, "precedence")
     expect("ikea table (legs lowered): the legs are independent, each leaves downwards",
            data is not None and data["links"] == [] and
            all(n.get("direction") == [0, 0, 1] for n in data["nodes"]), (data, r.stderr))
-    expect("ikea table (legs lowered): 24 orders", sequence_count(p) == 24)
+    expect("ikea table (legs lowered): 24 orders by precedence, none with its transfers",
+           sequence_count(p, "--no-transfers") == 24 and sequence_count(p) == 0)
     _, data, _ = plan_graph(p, "liaison")
     links = {tuple(sorted((l["source"], l["target"]))) for l in data["links"] if l["contact"]} if data else set()
     expect("ikea table (legs lowered): contacts still equal the weld pairs", links == welds, links)
+
+
+def quat_mul(a, b):
+    """Hamilton product of quaternions (w, x, y, z)."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
+
+
+def box_shell_stl(path, outer, inner):
+    """An ASCII STL of a closed box with a closed box-shaped cavity: two closed surfaces, the
+    outer one facing out, the inner one facing into the cavity."""
+    def box(lo, hi, inward):
+        v = [(hi[0] if i & 1 else lo[0], hi[1] if i & 2 else lo[1], hi[2] if i & 4 else lo[2])
+             for i in range(8)]
+        tris = [(0, 2, 1), (1, 2, 3), (4, 5, 6), (5, 7, 6), (0, 1, 4), (1, 5, 4),
+                (2, 6, 3), (3, 6, 7), (0, 4, 2), (2, 4, 6), (1, 3, 5), (3, 7, 5)]
+        out = []
+        for t in tris:
+            a, b, c = (v[i] for i in (t if not inward else (t[0], t[2], t[1])))
+            out.append("facet normal 0 0 0\n outer loop\n" +
+                       "".join(f"  vertex {x} {y} {z}\n" for x, y, z in (a, b, c)) +
+                       " endloop\nendfacet\n")
+        return out
+    with open(path, "w") as f:
+        f.write("solid cage\n" + "".join(box(*outer, False) + box(*inner, True)) + "endsolid cage\n")
+
+
+def ikea_upside_down(root, data):
+    """IKEA's LACK table assembled as people do it: the top upside down on the table, the four
+    legs standing in a row in front of it, each carried over and set onto the top's underside.
+    The carried leg must go around the legs already standing on the top and over those still
+    waiting (a straight line runs through them), so every transfer is planned. Every one of the
+    24 orders compiles and runs in simulation: every leg ends on the top (within 1 mm), and no
+    move reports a collision. Then a fixed cage over the last leg makes its transfer impossible:
+    the error names the cage."""
+    import itertools
+    import xml.etree.ElementTree as ET
+    src = os.path.join(data, "ikea_table_lack_0825")
+    if not os.path.exists(os.path.join(src, "table_lack_0825.xml")):
+        SKIPPED.append("ikea table upside down (data absent)")
+        return
+    xml = ET.parse(os.path.join(src, "table_lack_0825.xml")).getroot()
+    scales = {m.get("name"): (os.path.basename(m.get("file")), [float(x) for x in m.get("scale").split()])
+              for m in xml.iter("mesh")}
+    bodies = list(xml.find("worldbody").iter("body"))
+    names = {b.get("name"): ("top" if b.get("name").endswith("part4") else "leg" + str(i + 1))
+             for i, b in enumerate(bodies)}
+    p = Project(root, "ikea_upside_down", src, sorted({f for f, _ in scales.values()}))
+    extents = {}
+    for b in bodies:
+        geom = [g for g in b.findall("geom") if g.get("mesh")][0]
+        f, sc = scales[geom.get("mesh")]
+        vs = stl_vertices(os.path.join(src, f))
+        extents[names[b.get("name")]] = (min(v[2] for v in vs) * sc[2], max(v[2] for v in vs) * sc[2])
+    top = [b for b in bodies if names[b.get("name")] == "top"][0]
+    # Turned over about x (y -> -y, z -> -z), then lifted so that the top's upper face, now
+    # facing down, lies on the table.
+    lift = float(top.get("pos").split()[2]) + extents["top"][1]
+    flip = (0.0, 1.0, 0.0, 0.0)
+    legs = sorted(n for n in names.values() if n != "top")
+
+    def write(order, cage=False):
+        lines = ["tcc: 1", "name: ikea_table_upside_down", "parts:"]
+        for i, b in enumerate(bodies):
+            name = names[b.get("name")]
+            geom = [g for g in b.findall("geom") if g.get("mesh")][0]
+            f, sc = scales[geom.get("mesh")]
+            x, y, z = [float(v) for v in b.get("pos").split()]
+            q = [float(v) for v in (b.get("quat") or "1 0 0 0").split()]
+            norm = math.sqrt(sum(c * c for c in q))
+            q = quat_mul(flip, tuple(c / norm for c in q))
+            if name != "top":
+                z -= 0.00365  # as modelled each leg reaches 3.65 mm into the top
+            pos = [x, -y, lift - z]
+            scale = sc[0] if sc[0] == sc[1] == sc[2] else "[" + ", ".join(str(c) for c in sc) + "]"
+            quat = f"[{q[1]}, {q[2]}, {q[3]}, {q[0]}]"
+            lines += [f"  {name}:", f"    mesh: {{file: meshes/{f}, unit: m, scale: {scale}}}",
+                      f"    pose: {{position: [{pos[0]}, {pos[1]}, {pos[2]}], quaternion: {quat}}}"]
+            if name == "top":
+                lines += ["    fixed: true", "    features:",
+                          f"      underside: {{axis: [0, 0, -1], position: [0, 0, {extents['top'][0]}]}}"]
+            else:
+                k = legs.index(name)
+                lines += [f"    start: {{position: [{-0.3 + 0.2 * k}, -0.25, {extents[name][1]}], quaternion: {quat}}}",
+                          "    features:",
+                          f"      end: {{axis: [0, 0, 1], position: [0, 0, {extents[name][1]}]}}"]
+        if cage:
+            # Over the last leg's start: walls 10 mm thick, closed on top, open nowhere.
+            lines += ["  cage:", "    mesh: {file: meshes/cage.stl, unit: m}", "    fixed: true",
+                      f"    pose: {{position: [{-0.3 + 0.2 * 3}, -0.25, 0]}}"]
+        lines += ["tasks:"] + [f"  attach_{n}: {{type: place, part: {n}.end, onto: top.underside}}" for n in legs]
+        if order:
+            lines += ["workflow:", "  nodes:", f"    begin: {{kind: initial, next: {order[0]}}}"]
+            for i, n in enumerate(order):
+                nxt = order[i + 1] if i + 1 < len(order) else "end"
+                lines.append(f"    {n}: {{task: attach_{n}, next: {nxt}}}")
+            lines.append("    end: {kind: final}")
+        lines += ["cell:", "  controller: sim", "  tools:", "    gripper: {kind: gripper}"]
+        p.write("\n".join(lines) + "\n")
+
+    write(None)
+    c = p.check()
+    expect("ikea table upside down: tcc check exits 0", c.returncode == 0, c.stderr[:3000])
+    count = sequence_count(p)
+    expect("ikea table upside down: all 24 orders are feasible with their transfers", count == 24, count)
+    planned, worst, collisions, failed = 0, 0.0, [], []
+    for order in itertools.permutations(legs):
+        write(list(order))
+        k = p.compile()
+        if k.returncode != 0:
+            failed.append((order, "compile", k.stderr[:1500]))
+            continue
+        with open(os.path.join(p.dir, "out", "bundle.json")) as f:
+            bundle = json.load(f)
+        planned += sum(1 for t in bundle["tasks"] for s in t["fsm"]["states"] if s.get("via"))
+        r, events = p.sim()
+        end = [e for e in events if e.get("ev") == "end"]
+        hits = [e for e in events if "collision" in json.dumps(e)]
+        if hits:
+            collisions.append((order, hits[:2]))
+        errors = end[-1].get("assembly_error", {}) if end else {}
+        if r.returncode != 0 or not end or end[-1].get("outcome") != "success" or not errors or \
+                max(errors.values()) > 1e-3:
+            failed.append((order, "run", (r.stdout[-800:], errors)))
+        elif errors:
+            worst = max(worst, max(errors.values()))
+    print(f"     ikea table upside down: {planned} planned transfers with via poses over 24 orders; "
+          f"worst leg {worst * 1000:.3f} mm from its place")
+    expect("ikea table upside down: every order compiles and runs to success, every leg on the top",
+           not failed, failed[:2])
+    expect("ikea table upside down: no move of any order reports a collision", not collisions, collisions[:2])
+    expect("ikea table upside down: the straight lines run through standing legs, so some transfers "
+           "go around them", planned > 0, planned)
+
+    box_shell_stl(os.path.join(p.dir, "meshes", "cage.stl"),
+                  ((-0.1, -0.1, 0.0), (0.1, 0.1, 0.75)), ((-0.09, -0.09, 0.01), (0.09, 0.09, 0.74)))
+    write(legs, cage=True)
+    c = p.check()
+    text = open(os.path.join(p.dir, "workflow.yaml")).read()
+    found = [d for d in diagnostics(c.stderr) if d[3] == "TCC1070"]
+    expect("ikea table upside down, a cage over leg4: its transfer is impossible, at its task, "
+           "naming the cage", c.returncode == 1 and len(found) == 1 and
+           found[0][0] == line_of(text, "attach_leg4:") and "in the way: 'cage'" in c.stderr and
+           "'cage' is fixed at this step" in c.stderr, c.stderr[:3000])
 
 
 RECT_PEG = """\
@@ -547,6 +702,7 @@ def main():
         factory_rectangular_peg(root, data)
         asap_beam(root, data)
         ikea_table(root, data)
+        ikea_upside_down(root, data)
         arbench_as_saved(root, os.path.abspath(a.data))
     for s in SKIPPED:
         print("skip " + s)

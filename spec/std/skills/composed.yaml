@@ -7,6 +7,10 @@
 #
 # Parameters marked `set: primary` come from the task (geometry, CAD frames, flow parameters)
 # or are taught; the selection rules (spec/std/selection.yaml) say where each comes from.
+#
+# A state marked `transfer: true` moves through free space between two poses clear of the
+# parts (above the part, above its place): tcc plans it around the cell as it is at that step
+# (spec/motion.md). The moves into and out of contact stay straight lines.
 tcc: 1
 
 skills:
@@ -25,6 +29,7 @@ skills:
       dither_amplitude: {type: scalar, unit: N*m, set: secondary, default: 0.5 N*m, min: 0 N*m, max: 5 N*m}
       approach: {type: scalar, unit: m, set: secondary, default: 50 mm, min: 1 mm}
       lift: {type: scalar, unit: m, set: secondary, default: 100 mm}
+      up: {type: vec3, set: internal, default: "[0, 0, 1]", description: "the cell's up direction (against gravity): the part is lifted along it"}
       contact_force: {type: scalar, unit: N, set: secondary, default: 10 N}
       speed: {type: scalar, unit: m/s, set: secondary, default: 0.25 m/s}
       approach_speed: {type: scalar, unit: m/s, set: secondary, default: 0.02 m/s}
@@ -33,6 +38,7 @@ skills:
     states:
       pregrasp:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(grasp, approach) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:
@@ -44,9 +50,9 @@ skills:
           timeout: failed
       postgrasp:
         call: move_cartesian
-        args: {goal: "along_z(grasp, lift) * tool", speed: speed}
+        args: {goal: "pose(xyz(grasp) + up * lift, rpy(grasp)) * tool", speed: speed}
         exits: {reached: above_hole, collision: failed, timeout: failed}
-      above_hole: {call: move_cartesian, args: {goal: "pose(xyz(placed_grasp) + direction * (insertion_length + approach + lift), rpy(placed_grasp)) * tool", speed: speed}, exits: {reached: prehole, collision: failed, timeout: failed}}
+      above_hole: {call: move_cartesian, transfer: true, args: {goal: "pose(xyz(placed_grasp) + direction * (insertion_length + approach + lift), rpy(placed_grasp)) * tool", speed: speed}, exits: {reached: prehole, collision: failed, timeout: failed}}
       prehole:
         call: move_cartesian
         args: {goal: "pose(xyz(placed_grasp) + direction * (insertion_length + approach), rpy(placed_grasp)) * tool", speed: speed}
@@ -90,6 +96,7 @@ skills:
       direction: {type: vec3, set: primary}
       approach: {type: scalar, unit: m, set: secondary, default: 50 mm}
       lift: {type: scalar, unit: m, set: secondary, default: 100 mm}
+      up: {type: vec3, set: internal, default: "[0, 0, 1]", description: "the cell's up direction (against gravity): the part is lifted along it"}
       contact_force: {type: scalar, unit: N, set: secondary, default: 15 N}
       speed: {type: scalar, unit: m/s, set: secondary, default: 0.25 m/s}
       approach_speed: {type: scalar, unit: m/s, set: secondary, default: 0.02 m/s}
@@ -97,6 +104,7 @@ skills:
     states:
       pregrasp:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(grasp, approach) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:
@@ -108,9 +116,9 @@ skills:
           timeout: failed
       postgrasp:
         call: move_cartesian
-        args: {goal: "along_z(grasp, lift) * tool", speed: speed}
+        args: {goal: "pose(xyz(grasp) + up * lift, rpy(grasp)) * tool", speed: speed}
         exits: {reached: above_place, collision: failed, timeout: failed}
-      above_place: {call: move_cartesian, args: {goal: "pose(xyz(placed_grasp) + direction * (approach + lift), rpy(placed_grasp)) * tool", speed: speed}, exits: {reached: preplace, collision: failed, timeout: failed}}
+      above_place: {call: move_cartesian, transfer: true, args: {goal: "pose(xyz(placed_grasp) + direction * (approach + lift), rpy(placed_grasp)) * tool", speed: speed}, exits: {reached: preplace, collision: failed, timeout: failed}}
       preplace:
         call: move_cartesian
         args: {goal: "pose(xyz(placed_grasp) + direction * approach, rpy(placed_grasp)) * tool", speed: speed}
@@ -145,6 +153,7 @@ skills:
     states:
       pregrasp:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(pick_frame * grasp_offset, approach) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:
@@ -160,6 +169,7 @@ skills:
         exits: {reached: preplace, collision: failed, timeout: failed}
       preplace:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(place_frame * grasp_offset, approach) * tool", speed: speed}
         exits: {reached: place, collision: failed, timeout: failed}
       place:
@@ -193,6 +203,7 @@ skills:
     states:
       approach:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(task_frame, approach) * tool", speed: speed}
         exits: {reached: engage, collision: failed, timeout: failed}
       engage:
@@ -226,6 +237,7 @@ skills:
     states:
       approach:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(task_frame, approach) * tool", speed: speed}
         exits:
           reached: {to: push, calls: [{call: gripper, args: {action: close}}]}
@@ -254,6 +266,7 @@ skills:
     states:
       approach:
         call: move_cartesian
+        transfer: true
         args: {goal: "along_z(grasp, approach) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:

@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -140,6 +141,10 @@ struct State {
   std::vector<Call> exit_calls;
   std::vector<Condition> preconditions, postconditions;
   std::shared_ptr<Fsm> fsm;  // kBlock
+  /// A transfer (spec/motion.md): a move lib/motion plans. `via` is its planned path, the tool
+  /// poses (cell frame) it passes through, in order, before its goal; empty for a straight move.
+  bool transfer = false;
+  std::vector<model::Pose> via;
   SourceLoc loc;
 };
 std::string_view StateKindName(State::Kind kind);
@@ -261,7 +266,9 @@ struct Schedule {
 };
 
 struct Robot {
-  model::Pose home, tool_frame;
+  /// Where the tool starts: above the cell origin, pointing down.
+  model::Pose home = model::Pose::FromRpy(model::Vec3(0.3, 0, 0.4), std::numbers::pi, 0, 0);
+  model::Pose tool_frame;
   double max_speed = 0.25, max_acceleration = 1.2, max_force = 150;
 };
 

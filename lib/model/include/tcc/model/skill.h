@@ -119,6 +119,9 @@ struct SkillNode {
   ExprText condition;               // decisions
   std::string outcome = "success";  // final nodes
   std::vector<ModelAction> model_actions;
+  /// `transfer: true`: a move through free space between two clear poses, which lib/motion
+  /// plans around the cell's parts (spec/motion.md); other moves stay straight lines.
+  bool transfer = false;
   std::string display_name;
   std::vector<double> layout;  // editor position (kept for teachingPlugin round trips)
 };

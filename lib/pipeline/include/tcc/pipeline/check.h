@@ -10,6 +10,7 @@
 #include "tcc/model/project.h"
 #include "tcc/model/resolved.h"
 #include "tcc/model/schedule.h"
+#include "tcc/motion/transfers.h"
 #include "tcc/pipeline/plan.h"
 #include "tcc/pipeline/resolve.h"
 #include "tcc/support/diagnostic_engine.h"
@@ -33,6 +34,10 @@ struct CheckOptions {
   /// The world file templated parts are anchored to; empty: the workflow's `world:`.
   std::string world;
   StopAfter stop_after = StopAfter::kNone;
+  /// Plan every transfer (spec/motion.md); off (`--no-transfers`), transfers stay straight
+  /// lines and nothing checks them.
+  bool plan_transfers = true;
+  motion::PlannerOptions planner;
 };
 
 /// One checked workflow: what RunCompile writes its outputs from.
@@ -43,6 +48,8 @@ struct CheckedProject {
   AnalyzedProject analyzed;
   std::optional<model::Schedule> schedule;        // the plan's, when it could be made
   std::optional<model::ResolvedProgram> program;  // set when resolution ran
+  std::vector<motion::Transfer> transfers;        // planned into `program`, in run order
+  std::vector<std::string> order;                 // the instances in the order they run
   bool stopped = false;                           // ended at options.stop_after
   size_t errors = 0, warnings = 0;                // reported while checking this file
   bool fatal = false;                             // a fatal diagnostic was reported for it

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "tcc/model/pose.h"
 #include "tcc/model/value.h"
@@ -41,6 +42,8 @@ struct Activity {
   /// The arm (the task's int parameter `hand`, 0 without one). The simulator has one moving
   /// arm: a part that another hand grips is held where it is (a second hand steadying it).
   long hand = 0;
+  /// move_cartesian: the planned path's tool poses before the goal (bundle::State::via).
+  std::vector<model::Pose> via;
 };
 
 enum class FaultKind {

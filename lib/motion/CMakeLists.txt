@@ -1,0 +1,9 @@
+# lib/motion: the transfer motions between tasks (spec/motion.md), planned with OMPL in the
+# cell as it is at each step; validity from lib/collision. OMPL is linked here and nowhere
+# else; its headers stay in planner.cpp.
+find_package(ompl REQUIRED)
+tcc_add_library(motion
+  SOURCES cell_checker.cpp planner.cpp tool_volumes.cpp transfers.cpp
+  PUBLIC_DEPS tcc::model tcc::support
+  PRIVATE_DEPS tcc::collision ${OMPL_LIBRARIES})
+target_include_directories(tcc_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,305 @@
+// PlanTransfers: the cell step by step. Each instance's state machine is followed along its
+// nominal path (the first exit of each state that does not end in a failure), so the tool's
+// pose is the goal of the last move, a closing gripper takes the task's part where it is and
+// an opening one leaves it (at its assembled pose, for an assembly task). Every state marked
+// `transfer` on that path is planned from the tool's pose to its goal with the gripper, the
+// wrist and the part held, against every other part where it is then.
+#include "tcc/motion/transfers.h"
+
+#include <cmath>
+
+#include "tcc/support/number_format.h"
+#include "tcc/support/strings.h"
+
+namespace tcc::motion {
+
+namespace {
+
+using model::Pose;
+
+// Below the table by less than this (m) is on it (a part set down on the table).
+constexpr double kTableTolerance = 1e-4;
+
+std::string Mm(double metres) {
+  return FormatSignificant(TidyNumber(std::round(metres * 1e4) / 10), 7) + " mm";
+}
+
+std::string PointMm(const model::Vec3& p) {
+  auto c = [](double m) { return FormatSignificant(TidyNumber(std::round(m * 1e4) / 10), 7); };
+  return "[" + c(p.x()) + ", " + c(p.y()) + ", " + c(p.z()) + "] mm";
+}
+
+// The nominal exit of a state: its first transition that does not lead to a failure.
+const bundle::Transition* NominalExit(const bundle::Fsm& fsm, const std::string& from) {
+  for (const bundle::Transition& t : fsm.transitions) {
+    if (t.from != from || t.on == bundle::kAborted || t.on == bundle::kPreempted) continue;
+    const bundle::State* to = fsm.FindState(t.to);
+    if (!to) continue;
+    if (to->kind == bundle::State::Kind::kFinal && to->outcome != "success") continue;
+    return &t;
+  }
+  return nullptr;
+}
+
+// The gripper action of a transition's calls: +1 close, -1 open, 0 none.
+int GripperAction(const bundle::Transition& t) {
+  int action = 0;
+  for (const bundle::Call& c : t.calls) {
+    auto a = c.args.find("action");
+    if (c.call != "gripper" || a == c.args.end()) continue;
+    action = a->second.text == "close" ? 1 : a->second.text == "open" ? -1 : action;
+  }
+  return action;
+}
+
+const model::Mesh* MeshOf(const model::Project& project, const model::Part& part) {
+  if (!part.mesh || part.mesh->mesh_index < 0) return nullptr;
+  return &project.meshes[part.mesh->mesh_index];
+}
+
+bool IsAssemblyTask(const model::Task& task) {
+  using T = model::TaskType;
+  return task.type == T::kInsert || task.type == T::kPlace || task.type == T::kScrew ||
+         task.type == T::kPress;
+}
+
+class Walker {
+ public:
+  Walker(const model::Project& project, const TransferOptions& options, DiagnosticEngine& diags)
+      : project_(project), options_(options), diags_(diags), tcp_(options.home) {
+    for (const model::Part& p : project.parts) poses_.push_back(p.start ? *p.start : p.pose);
+  }
+
+  void Instance(model::TaskInstance& inst, int step, int steps) {
+    const model::Task* task = inst.task.empty() ? nullptr : &project_.tasks[project_.FindTask(inst.task)];
+    int part = task && task->moving.valid() ? task->moving.part_index : -1;
+    if (options_.by_human.count(inst.path) || !inst.fsm) {
+      if (part >= 0 && task && IsAssemblyTask(*task)) poses_[part] = project_.parts[part].pose;
+      return;
+    }
+    bundle::Fsm& fsm = *inst.fsm;
+    task_reported_ = false;
+    std::string state = fsm.initial;
+    // A state machine's nominal path visits each state once; the bound stops a loop.
+    for (size_t n = 0; n <= fsm.states.size() && !state.empty(); ++n) {
+      bundle::State* s = nullptr;
+      for (bundle::State& x : fsm.states) {
+        if (x.name == state) s = &x;
+      }
+      if (!s || s->kind == bundle::State::Kind::kFinal) break;
+      if (s->kind == bundle::State::Kind::kSkill) Activity(inst, *s, step, steps);
+      const bundle::Transition* exit = NominalExit(fsm, s->name);
+      if (!exit) break;
+      int g = GripperAction(*exit);
+      if (g > 0 && part >= 0 && held_ < 0) {
+        held_ = part;
+        grip_ = tcp_.Inverse() * poses_[part];
+      } else if (g < 0 && held_ >= 0) {
+        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part
+                            ? project_.parts[held_].pose
+                            : tcp_ * grip_;
+        held_ = -1;
+      }
+      state = exit->to;
+    }
+    // An assembly task leaves its part assembled and not held, whatever its state machine
+    // says (a press closes the gripper on the part and retracts); a hold keeps its part.
+    if (part >= 0 && task && IsAssemblyTask(*task)) {
+      poses_[part] = project_.parts[part].pose;
+      if (held_ == part) held_ = -1;
+    }
+  }
+
+  std::vector<Transfer> take() { return std::move(transfers_); }
+
+ private:
+  std::optional<Pose> Goal(const bundle::State& s) const {
+    auto it = s.config.find("goal");
+    if (it == s.config.end() || !it->second.constant ||
+        it->second.constant->type.kind != model::ValueKind::kPose)
+      return std::nullopt;
+    return it->second.constant->pose;
+  }
+
+  void Activity(const model::TaskInstance& inst, bundle::State& s, int step, int steps) {
+    const bool move = s.skill == "move_cartesian" || s.skill == "guarded_cartesian";
+    if (!move) return;
+    std::optional<Pose> goal = Goal(s);
+    if (s.transfer && s.skill == "move_cartesian") {
+      Transfer& t = transfers_.emplace_back();
+      t.task = inst.path;
+      t.state = s.name;
+      t.step = step;
+      if (held_ >= 0) t.part = project_.parts[held_].name;
+      if (!goal || !tcp_known_) {
+        diags_.Report(Severity::kNote, DiagCode::kTransferNotPlanned, inst.loc,
+                      "the transfer '" + s.name + "' of task '" + inst.path +
+                          "' is not planned: where it " + (goal ? "starts" : "goes") +
+                          " is known only at run time, so it moves in a straight line")
+            .notes.push_back({s.loc, "the state '" + s.name + "' is a transfer here"});
+      } else {
+        t.planned = true;
+        t.path = PlanTransfer(Problem(*goal), options_.planner);
+        Report(inst, s, t, steps);
+        if (t.path.status == TransferPath::Status::kFound && t.path.poses.size() > 2)
+          s.via.assign(t.path.poses.begin() + 1, t.path.poses.end() - 1);
+      }
+    }
+    if (goal && !s.transfer) CheckAboveTable(inst, s, *goal);
+    if (goal) {
+      tcp_ = *goal;
+      tcp_known_ = true;
+    } else {
+      tcp_known_ = false;
+    }
+  }
+
+  // A move that is not a transfer (into contact, out of it) may touch the table, not go under.
+  void CheckAboveTable(const model::TaskInstance& inst, const bundle::State& s, const Pose& goal) {
+    reported_ = false;
+    TransferProblem p = Problem(goal);
+    const double table = project_.cell.table_height;
+    const double bottom = BodyBottom(p.body, goal);
+    if (bottom >= table - kTableTolerance) return;
+    reported_ = true;
+    if (task_reported_) return;  // one finding per task: the first
+    task_reported_ = true;
+    Diagnostic& d = diags_.Report(
+        DiagCode::kTransferEndBlocked, inst.loc,
+        "the move '" + s.name + "' of task '" + inst.path + "' ends with " +
+            (held_ >= 0 ? "the gripper or '" + project_.parts[held_].name + "'" : "the gripper") +
+            " " + Mm(table - bottom) + " below the table: the tool goes to " +
+            PointMm(goal.position));
+    d.notes.push_back({s.loc, "the state '" + s.name + "' is here"});
+    TableNote(d);
+  }
+
+  // ", reaching 97 mm below the table" when the body at \p tool is under it.
+  std::string Under(const Pose& tool) const {
+    const double table = project_.cell.table_height;
+    const double bottom = BodyBottom(Problem(tool).body, tool);
+    if (bottom >= table - kTableTolerance) return "";
+    return ", reaching " + Mm(table - bottom) + " below the table";
+  }
+
+  void TableNote(Diagnostic& d) const {
+    const model::Cell& cell = project_.cell;
+    d.notes.push_back({cell.table_loc.valid() ? cell.table_loc : cell.loc,
+                       cell.table_loc.valid()
+                           ? "the table's height is given here"
+                           : "the cell gives no 'table: {height}', so the table is at z = 0"});
+  }
+
+  TransferProblem Problem(const Pose& goal) const {
+    TransferProblem p;
+    p.start = tcp_;
+    p.goal = goal;
+    p.table_height = project_.cell.table_height;
+    const ToolVolumes& tool = DefaultToolVolumes();
+    p.body.push_back({"the gripper", &tool.gripper, Pose{}});
+    p.body.push_back({"the wrist", &tool.wrist, Pose{}});
+    if (held_ >= 0) {
+      const model::Part& part = project_.parts[held_];
+      if (const model::Mesh* m = MeshOf(project_, part)) p.body.push_back({part.name, m, grip_});
+    }
+    for (size_t i = 0; i < project_.parts.size(); ++i) {
+      if (static_cast<int>(i) == held_) continue;
+      const model::Part& part = project_.parts[i];
+      if (const model::Mesh* m = MeshOf(project_, part))
+        p.obstacles.push_back({part.name, m, poses_[i]});
+    }
+    return p;
+  }
+
+  void Report(const model::TaskInstance& inst, const bundle::State& s, const Transfer& t,
+              int steps) {
+    using St = TransferPath::Status;
+    const bool start_reported = reported_;
+    reported_ = t.path.status == St::kGoalBlocked;
+    if (t.path.status == St::kFound) return;
+    // The move before ended where it should not, and said so: not again here.
+    if (t.path.status == St::kStartBlocked && start_reported) return;
+    if (task_reported_) return;  // one finding per task: the first
+    task_reported_ = true;
+    std::string what = "the transfer '" + s.name + "' of task '" + inst.path + "' (step " +
+                       std::to_string(t.step) + " of " + std::to_string(steps) + ", " +
+                       (t.part.empty() ? "the empty gripper" : "carrying '" + t.part + "'") +
+                       ")";
+    std::vector<std::string> quoted;
+    for (const std::string& b : t.path.blocking)
+      quoted.push_back(b == "the table" ? b : "'" + b + "'");
+    std::string blocking = quoted.empty() ? "nothing it touches" : Join(quoted, ", ");
+    Diagnostic* d = nullptr;
+    const Pose& end = t.path.status == St::kStartBlocked ? tcp_ : *Goal(s);
+    switch (t.path.status) {
+      case St::kStartBlocked:
+      case St::kGoalBlocked: {
+        std::string where = t.path.status == St::kStartBlocked ? "starts" : "ends";
+        d = &diags_.Report(DiagCode::kTransferEndBlocked, inst.loc,
+                           what + " " + where + " in collision: with the tool at " +
+                               PointMm(end.position) + ", " +
+                               (t.part.empty() ? "the gripper" : "the gripper or the part") +
+                               " is within " + Mm(options_.planner.margin) + " of " + blocking +
+                               Under(end));
+        break;
+      }
+      case St::kNoPath:
+        d = &diags_.Report(DiagCode::kTransferImpossible, inst.loc,
+                           what + " has no collision-free path from " +
+                               PointMm(tcp_.position) + " to " + PointMm(end.position) +
+                               "; in the way: " + blocking);
+        break;
+      case St::kFound:
+        return;
+    }
+    d->notes.push_back({s.loc, "the state '" + s.name + "' is a transfer here"});
+    for (const std::string& b : t.path.blocking) {
+      if (b == "the table") {
+        TableNote(*d);
+        continue;
+      }
+      int i = project_.FindPart(b);
+      if (i < 0) continue;
+      const model::Part& part = project_.parts[i];
+      bool at_start = !part.fixed && part.start &&
+                      poses_[i].position == part.start->position &&
+                      poses_[i].rotation.coeffs() == part.start->rotation.coeffs();
+      d->notes.push_back({part.loc, "'" + b + "' is " +
+                                        (part.fixed    ? "fixed"
+                                         : at_start    ? "still where it starts"
+                                                       : "assembled") +
+                                        " at this step"});
+    }
+  }
+
+  const model::Project& project_;
+  const TransferOptions& options_;
+  DiagnosticEngine& diags_;
+  std::vector<Pose> poses_;  // every part where it is now
+  Pose tcp_;
+  bool tcp_known_ = true;
+  bool reported_ = false;       // the tool's pose was reported as blocked
+  bool task_reported_ = false;  // this task has a finding
+  int held_ = -1;
+  Pose grip_;  // the held part in the tool frame
+  std::vector<Transfer> transfers_;
+};
+
+}  // namespace
+
+std::vector<Transfer> PlanTransfers(const model::Project& project,
+                                    model::ResolvedProgram& program,
+                                    const std::vector<std::string>& order,
+                                    const TransferOptions& options, DiagnosticEngine& diags) {
+  Walker walker(project, options, diags);
+  int step = 0;
+  for (const std::string& path : order) {
+    ++step;
+    for (model::TaskInstance& inst : program.instances) {
+      if (inst.path == path) walker.Instance(inst, step, static_cast<int>(order.size()));
+    }
+  }
+  return walker.take();
+}
+
+}  // namespace tcc::motion
