@@ -11,7 +11,6 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 namespace tcc::collision {
 
@@ -59,16 +58,6 @@ double PlacedDistance(const CollisionMesh& a, const Pose& a_pose, const Collisio
   for (size_t i = 0; i < from.size(); ++i) scratch.vertices[i] = r * from[i] + to_large.position;
   small.bvh().RefitInto(&scratch.vertices, scratch.bvh);
   return SurfaceDistance(scratch.bvh, large.bvh(), max_distance);
-}
-
-double MeshDistanceBound(const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
-                         const Pose& b_pose, double abs_err) {
-  if (a.triangles().empty() || b.triangles().empty()) return kInfinity;
-  fcl::DistanceRequestd request(false, false, 0.0, abs_err);
-  fcl::DistanceResultd result;
-  double d = fcl::distance(a.penetration_tree().model.get(), ToFcl(a_pose),
-                           b.penetration_tree().model.get(), ToFcl(b_pose), request, result);
-  return std::max(0.0, d - abs_err);
 }
 
 std::optional<Penetration> MeshPenetration(const CollisionMesh& a, const Pose& a_pose,

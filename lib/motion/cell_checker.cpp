@@ -19,9 +19,6 @@ collision::Box PlacedBox(const collision::Box& local, const Pose& pose) {
   return out;
 }
 
-// How far below the true distance a clearance may be (m): FCL's distance stops refining there.
-constexpr double kDistanceError = 0.001;
-
 // The distance from a point to a box (0 inside).
 double BoxDistance(const collision::Box& b, const Vec3& p) {
   Vec3 d = (b.lo - p).cwiseMax(p - b.hi).cwiseMax(Vec3::Zero());
@@ -30,8 +27,8 @@ double BoxDistance(const collision::Box& b, const Vec3& p) {
 
 // Whether \p a (at \p a_pose) lies inside the closed surface \p b: when their surfaces are
 // apart, one vertex of a tells.
-bool Inside(const collision::CollisionMesh& a, const Pose& a_pose, const collision::CollisionMesh& b,
-            const Pose& b_pose) {
+bool Inside(const collision::CollisionMesh& a, const Pose& a_pose,
+            const collision::CollisionMesh& b, const Pose& b_pose) {
   if (a.vertices().empty() || b.bvh().empty()) return false;
   const Vec3 p = b_pose.Inverse().Apply(a_pose.Apply(a.vertices().front()));
   if ((p.array() < b.bounds().lo.array()).any()) return false;
@@ -85,26 +82,18 @@ bool CellChecker::AboveTable(const Piece& p, const Pose& pose) const {
   return true;
 }
 
-double CellChecker::Clearance(const Pose& tool, double cap) {
-  ++checks_;
+double CellChecker::ClearanceBound(const Pose& tool, double cap) const {
   double clearance = cap;
   for (const Piece& p : pieces_) {
-    // The box's corners are below every point of the mesh, so this is a lower bound.
+    // The box's corners are below every point of the mesh.
     for (const Vec3& c : p.corners) clearance = std::min(clearance, tool.Apply(c).z() - table_);
-    if (clearance <= 0) return 0;
-    const Pose placed = tool * p.in_tool;
-    const Vec3 centre = placed.Apply(p.mesh->centre());
-    for (const Placed& o : obstacles_) {
-      // o.box is inflated by the margin: add it back for a lower bound of the distance.
-      if (BoxDistance(o.box, centre) + margin_ - p.mesh->radius() >= clearance) continue;
-      double d = collision::MeshDistanceBound(*p.mesh, placed, *o.mesh, o.pose, kDistanceError);
-      if (d < clearance && Inside(*p.mesh, placed, *o.mesh, o.pose)) d = 0;
-      if (d < clearance && Inside(*o.mesh, o.pose, *p.mesh, placed)) d = 0;
-      clearance = std::min(clearance, d);
-      if (clearance <= 0) return 0;
-    }
+    const Vec3 centre = (tool * p.in_tool).Apply(p.mesh->centre());
+    // o.box is inflated by the margin: the distance to the box itself is at least the
+    // distance to it plus the margin.
+    for (const Placed& o : obstacles_)
+      clearance = std::min(clearance, BoxDistance(o.box, centre) + margin_ - p.mesh->radius());
   }
-  return clearance;
+  return std::max(0.0, clearance);
 }
 
 bool CellChecker::Valid(const Pose& tool, std::vector<std::string>* hits) {

@@ -21,10 +21,10 @@ class CellChecker {
   /// what is too close (all of them; "the table" for the table).
   bool Valid(const model::Pose& tool, std::vector<std::string>* hits = nullptr);
 
-  /// The smallest distance from the body at \p tool to an obstacle or the table, or \p cap when
-  /// it is at least that (0 when something crosses or contains the body). Far obstacles
-  /// cost one box test.
-  double Clearance(const model::Pose& tool, double cap);
+  /// A lower bound of the distance from the body at \p tool to every obstacle and the table,
+  /// at most \p cap, from boxes and spheres only (cheap): where it is large the body may move
+  /// far before the next check.
+  double ClearanceBound(const model::Pose& tool, double cap) const;
 
   /// The largest distance of a point of the body from the tool centre point: a turn by an
   /// angle a moves no point of the body farther than a * radius().

@@ -32,8 +32,8 @@ using model::Pose;
 using model::Vec3;
 using Se3 = ob::SE3StateSpace::StateType;
 
-// How far ahead a clearance query looks (m): the longest step between two checks of a move.
-constexpr double kLookAhead = 0.03;
+// The longest step between two checks of a move (m), where nothing is near.
+constexpr double kLookAhead = 0.1;
 
 Pose ToPose(const ob::State* s) {
   const auto* st = s->as<Se3>();
@@ -61,24 +61,24 @@ Pose Interpolate(const Pose& a, const Pose& b, double t) {
   return Pose{a.position + t * (b.position - a.position), a.rotation.slerp(t, b.rotation)};
 }
 
-// Whether the straight move from \p a to \p b keeps the margin, by conservative advancement:
-// where the body is d from everything, no point of it moves more than d - margin to the next
-// check, so the distance stays above the margin in between. Near an obstacle the step is
-// at least half the margin: a surface crossed between two checks would be within a quarter
-// of the margin at one of them. \p t_valid: how far (0..1) the move is known to be free.
-bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin,
-              double* t_valid) {
+// Whether the straight move from \p a to \p b keeps the margin. Poses are checked exactly
+// (CellChecker::Valid) one after the other; the next one is as far on as the cheap clearance
+// bound allows (no point of the body moves more than the bound less the margin, so nothing
+// comes within the margin in between), and at least the margin: a surface crossed between
+// two checks would be within half the margin of the nearer one. \p t_valid: how far (0..1)
+// the move is known to be free.
+bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin, double* t_valid) {
   const double total = Travel(a, b, checker.radius());
   *t_valid = 0;
   if (total <= 0) return checker.Valid(b);
   double t = 0;
   while (true) {
     const Pose at = Interpolate(a, b, t);
-    const double d = checker.Clearance(at, margin + kLookAhead);
-    if (d <= margin) return false;
+    if (!checker.Valid(at)) return false;
     *t_valid = t;
     if (t >= 1) return true;
-    t = std::min(1.0, t + std::max(d - margin, margin / 2) / total);
+    const double bound = checker.ClearanceBound(at, kLookAhead + margin);
+    t = std::min(1.0, t + std::max(bound - margin, margin) / total);
   }
 }
 
@@ -105,8 +105,8 @@ class TransferSampler : public ob::StateSampler {
     Vec3 d(rng_.uniformReal(-distance, distance), rng_.uniformReal(-distance, distance),
            rng_.uniformReal(-distance, distance));
     double yaw = rng_.uniformReal(-distance, distance);
-    FromPose(Pose{n.position + d, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
-                                      n.rotation},
+    FromPose(Pose{n.position + d,
+                  Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * n.rotation},
              state);
     space_->enforceBounds(state);
   }
@@ -114,8 +114,8 @@ class TransferSampler : public ob::StateSampler {
     Pose m = ToPose(mean);
     Vec3 d(rng_.gaussian(0, stddev), rng_.gaussian(0, stddev), rng_.gaussian(0, stddev));
     double yaw = rng_.gaussian(0, stddev);
-    FromPose(Pose{m.position + d, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) *
-                                      m.rotation},
+    FromPose(Pose{m.position + d,
+                  Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vec3::UnitZ())) * m.rotation},
              state);
     space_->enforceBounds(state);
   }
@@ -245,8 +245,7 @@ TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& 
     return std::make_shared<TransferSampler>(s, seed, from, to);
   });
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      [&checker](const ob::State* s) { return checker.Valid(ToPose(s)); });
+  si->setStateValidityChecker([&checker](const ob::State* s) { return checker.Valid(ToPose(s)); });
   si->setMotionValidator(std::make_shared<MarginMotionValidator>(si, checker, options.margin));
   si->setup();
 
@@ -260,9 +259,8 @@ TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& 
   planner.setup();
   int iterations = 0;
   const int max_iterations = options.max_iterations;
-  ob::PlannerTerminationCondition ptc([&iterations, max_iterations] {
-    return ++iterations > max_iterations;
-  });
+  ob::PlannerTerminationCondition ptc(
+      [&iterations, max_iterations] { return ++iterations > max_iterations; });
   ob::PlannerStatus status = planner.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->getSolutionPath()) {
     out.status = TransferPath::Status::kNoPath;

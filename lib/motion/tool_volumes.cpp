@@ -3,10 +3,10 @@
 // into the part, so the volumes lie at negative z; they start 20 mm behind the tool centre
 // point, which is at most 10 mm inside the part's top (task_context.cpp's grasp), so they
 // clear the part they hold.
-#include "tcc/motion/planner.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "tcc/motion/planner.h"
 
 namespace tcc::motion {
 
@@ -54,8 +54,8 @@ model::Mesh BoxMesh(const model::Vec3& lo, const model::Vec3& hi, double cell) {
 
 const ToolVolumes& DefaultToolVolumes() {
   static const ToolVolumes volumes{
-      BoxMesh(model::Vec3(-0.04, -0.015, -0.09), model::Vec3(0.04, 0.015, -0.02), 0.01),
-      BoxMesh(model::Vec3(-0.035, -0.035, -0.19), model::Vec3(0.035, 0.035, -0.09), 0.01)};
+      BoxMesh(model::Vec3(-0.04, -0.015, -0.09), model::Vec3(0.04, 0.015, -0.02), 0.02),
+      BoxMesh(model::Vec3(-0.035, -0.035, -0.19), model::Vec3(0.035, 0.035, -0.09), 0.02)};
   return volumes;
 }
 

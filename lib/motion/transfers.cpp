@@ -6,8 +6,13 @@
 // wrist and the part held, against every other part where it is then.
 #include "tcc/motion/transfers.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <tuple>
 
+#include "tcc/collision/collision_mesh.h"
 #include "tcc/support/number_format.h"
 #include "tcc/support/strings.h"
 
@@ -63,6 +68,21 @@ bool IsAssemblyTask(const model::Task& task) {
          task.type == T::kPress;
 }
 
+// The cache keeps a prepared mesh only while someone holds it: a walk holds every mesh it may
+// plan with, so that each transfer does not prepare them again.
+using Prepared = std::vector<std::shared_ptr<const collision::CollisionMesh>>;
+Prepared Prepare(const model::Project& project) {
+  Prepared out;
+  for (const model::Part& p : project.parts) {
+    if (const model::Mesh* m = MeshOf(project, p))
+      out.push_back(collision::MeshCache::Shared().Get(*m));
+  }
+  const ToolVolumes& tool = DefaultToolVolumes();
+  out.push_back(collision::MeshCache::Shared().Get(tool.gripper));
+  out.push_back(collision::MeshCache::Shared().Get(tool.wrist));
+  return out;
+}
+
 class Walker {
  public:
   Walker(const model::Project& project, const TransferOptions& options, DiagnosticEngine& diags)
@@ -71,9 +91,15 @@ class Walker {
   }
 
   void Instance(model::TaskInstance& inst, int step, int steps) {
-    const model::Task* task = inst.task.empty() ? nullptr : &project_.tasks[project_.FindTask(inst.task)];
+    const model::Task* task =
+        inst.task.empty() ? nullptr : &project_.tasks[project_.FindTask(inst.task)];
     int part = task && task->moving.valid() ? task->moving.part_index : -1;
-    if (options_.by_human.count(inst.path) || !inst.fsm) {
+    // A human's task, or one the other arm does (`hand` other than 0: it holds a part where
+    // it is, as tcc-run's one moving arm assumes): the tool does not move.
+    const model::ResolvedParam* hand = inst.Find("hand");
+    const bool other_arm = hand && hand->value &&
+                           hand->value->type.kind == model::ValueKind::kInt && hand->value->i != 0;
+    if (options_.by_human.count(inst.path) || other_arm || !inst.fsm) {
       if (part >= 0 && task && IsAssemblyTask(*task)) poses_[part] = project_.parts[part].pose;
       return;
     }
@@ -95,9 +121,8 @@ class Walker {
         held_ = part;
         grip_ = tcp_.Inverse() * poses_[part];
       } else if (g < 0 && held_ >= 0) {
-        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part
-                            ? project_.parts[held_].pose
-                            : tcp_ * grip_;
+        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
+                                                                       : tcp_ * grip_;
         held_ = -1;
       }
       state = exit->to;
@@ -111,6 +136,9 @@ class Walker {
   }
 
   std::vector<Transfer> take() { return std::move(transfers_); }
+  void Place(int part, const Pose& pose) { poses_[part] = pose; }
+  void SetTool(const Pose& tcp) { tcp_ = tcp; }
+  const Pose& tool() const { return tcp_; }
 
  private:
   std::optional<Pose> Goal(const bundle::State& s) const {
@@ -131,11 +159,15 @@ class Walker {
       t.state = s.name;
       t.step = step;
       if (held_ >= 0) t.part = project_.parts[held_].name;
-      if (!goal || !tcp_known_) {
-        diags_.Report(Severity::kNote, DiagCode::kTransferNotPlanned, inst.loc,
-                      "the transfer '" + s.name + "' of task '" + inst.path +
-                          "' is not planned: where it " + (goal ? "starts" : "goes") +
-                          " is known only at run time, so it moves in a straight line")
+      if (task_reported_) {
+        // A transfer of this task already failed: the rest would start from where the tool
+        // never gets.
+      } else if (!goal || !tcp_known_) {
+        diags_
+            .Report(Severity::kNote, DiagCode::kTransferNotPlanned, inst.loc,
+                    "the transfer '" + s.name + "' of task '" + inst.path +
+                        "' is not planned: where it " + (goal ? "starts" : "goes") +
+                        " is known only at run time, so it moves in a straight line")
             .notes.push_back({s.loc, "the state '" + s.name + "' is a transfer here"});
       } else {
         t.planned = true;
@@ -184,10 +216,14 @@ class Walker {
 
   void TableNote(Diagnostic& d) const {
     const model::Cell& cell = project_.cell;
-    d.notes.push_back({cell.table_loc.valid() ? cell.table_loc : cell.loc,
-                       cell.table_loc.valid()
-                           ? "the table's height is given here"
-                           : "the cell gives no 'table: {height}', so the table is at z = 0"});
+    if (cell.table_loc.valid()) {
+      d.notes.push_back({cell.table_loc, "the table's height is given here"});
+    } else if (cell.loc.valid()) {
+      d.notes.push_back(
+          {cell.loc, "the cell gives no 'table: {height}', so the table is at z = 0"});
+    } else {
+      d.message += " (there is no 'cell:' with a 'table: {height}', so the table is at z = 0)";
+    }
   }
 
   TransferProblem Problem(const Pose& goal) const {
@@ -223,8 +259,7 @@ class Walker {
     task_reported_ = true;
     std::string what = "the transfer '" + s.name + "' of task '" + inst.path + "' (step " +
                        std::to_string(t.step) + " of " + std::to_string(steps) + ", " +
-                       (t.part.empty() ? "the empty gripper" : "carrying '" + t.part + "'") +
-                       ")";
+                       (t.part.empty() ? "the empty gripper" : "carrying '" + t.part + "'") + ")";
     std::vector<std::string> quoted;
     for (const std::string& b : t.path.blocking)
       quoted.push_back(b == "the table" ? b : "'" + b + "'");
@@ -235,19 +270,17 @@ class Walker {
       case St::kStartBlocked:
       case St::kGoalBlocked: {
         std::string where = t.path.status == St::kStartBlocked ? "starts" : "ends";
-        d = &diags_.Report(DiagCode::kTransferEndBlocked, inst.loc,
-                           what + " " + where + " in collision: with the tool at " +
-                               PointMm(end.position) + ", " +
-                               (t.part.empty() ? "the gripper" : "the gripper or the part") +
-                               " is within " + Mm(options_.planner.margin) + " of " + blocking +
-                               Under(end));
+        d = &diags_.Report(
+            DiagCode::kTransferEndBlocked, inst.loc,
+            what + " " + where + " in collision: with the tool at " + PointMm(end.position) + ", " +
+                (t.part.empty() ? "the gripper" : "the gripper or the part") + " is within " +
+                Mm(options_.planner.margin) + " of " + blocking + Under(end));
         break;
       }
       case St::kNoPath:
         d = &diags_.Report(DiagCode::kTransferImpossible, inst.loc,
-                           what + " has no collision-free path from " +
-                               PointMm(tcp_.position) + " to " + PointMm(end.position) +
-                               "; in the way: " + blocking);
+                           what + " has no collision-free path from " + PointMm(tcp_.position) +
+                               " to " + PointMm(end.position) + "; in the way: " + blocking);
         break;
       case St::kFound:
         return;
@@ -261,13 +294,12 @@ class Walker {
       int i = project_.FindPart(b);
       if (i < 0) continue;
       const model::Part& part = project_.parts[i];
-      bool at_start = !part.fixed && part.start &&
-                      poses_[i].position == part.start->position &&
+      bool at_start = !part.fixed && part.start && poses_[i].position == part.start->position &&
                       poses_[i].rotation.coeffs() == part.start->rotation.coeffs();
       d->notes.push_back({part.loc, "'" + b + "' is " +
-                                        (part.fixed    ? "fixed"
-                                         : at_start    ? "still where it starts"
-                                                       : "assembled") +
+                                        (part.fixed ? "fixed"
+                                         : at_start ? "still where it starts"
+                                                    : "assembled") +
                                         " at this step"});
     }
   }
@@ -283,12 +315,12 @@ class Walker {
   int held_ = -1;
   Pose grip_;  // the held part in the tool frame
   std::vector<Transfer> transfers_;
+  Prepared prepared_ = Prepare(project_);
 };
 
 }  // namespace
 
-std::vector<Transfer> PlanTransfers(const model::Project& project,
-                                    model::ResolvedProgram& program,
+std::vector<Transfer> PlanTransfers(const model::Project& project, model::ResolvedProgram& program,
                                     const std::vector<std::string>& order,
                                     const TransferOptions& options, DiagnosticEngine& diags) {
   Walker walker(project, options, diags);
@@ -300,6 +332,179 @@ std::vector<Transfer> PlanTransfers(const model::Project& project,
     }
   }
   return walker.take();
+}
+
+struct OrderFeasibility::Impl {
+  const model::Project& project;
+  model::ResolvedProgram program;  // a copy: the walks write paths into its states
+  TransferOptions options;
+  std::vector<int> instance;     // per task: its instance in `program`, or -1
+  std::map<int, Pose> end_tool;  // per task: where its instance leaves the tool
+  std::map<std::tuple<uint64_t, int, int>, bool> memo;
+  size_t walks = 0;
+  Prepared prepared = Prepare(project);
+
+  Impl(const model::Project& p, const model::ResolvedProgram& prog, const TransferOptions& o)
+      : project(p), program(prog), options(o), instance(p.tasks.size(), -1) {
+    for (size_t i = 0; i < program.instances.size(); ++i) {
+      const std::string& task = program.instances[i].task;
+      int t = task.empty() ? -1 : project.FindTask(task);
+      if (t >= 0 && instance[t] < 0) instance[t] = static_cast<int>(i);
+    }
+  }
+
+  Pose EndTool(int task) {
+    auto it = end_tool.find(task);
+    if (it != end_tool.end()) return it->second;
+    DiagnosticEngine quiet;
+    Walker w(project, options, quiet);
+    if (instance[task] >= 0) w.Instance(program.instances[instance[task]], 1, 1);
+    return end_tool[task] = w.tool();
+  }
+
+  bool Walk(uint64_t done, int last, int next) {
+    if (instance[next] < 0) return true;
+    ++walks;
+    DiagnosticEngine quiet;
+    Walker w(project, options, quiet);
+    for (size_t t = 0; t < project.tasks.size() && t < 64; ++t) {
+      const model::Task& task = project.tasks[t];
+      if (!(done >> t & 1) || !task.moving.valid() || !IsAssemblyTask(task)) continue;
+      w.Place(task.moving.part_index, project.parts[task.moving.part_index].pose);
+    }
+    if (last >= 0) w.SetTool(EndTool(last));
+    w.Instance(program.instances[instance[next]], 1, 1);
+    return quiet.error_count() == 0;
+  }
+};
+
+OrderFeasibility::OrderFeasibility(const model::Project& project,
+                                   const model::ResolvedProgram& program,
+                                   const TransferOptions& options)
+    : impl_(std::make_unique<Impl>(project, program, options)) {}
+
+OrderFeasibility::~OrderFeasibility() = default;
+
+bool OrderFeasibility::Feasible(uint64_t done, int last, int next) {
+  auto key = std::make_tuple(done, last, next);
+  auto it = impl_->memo.find(key);
+  if (it != impl_->memo.end()) return it->second;
+  return impl_->memo[key] = impl_->Walk(done, last, next);
+}
+
+size_t OrderFeasibility::walks() const { return impl_->walks; }
+
+namespace {
+
+// The graph's tasks as positions 0..n-1 with their predecessors as bit masks over positions.
+struct Dag {
+  std::vector<int> task;       // position -> task index
+  std::vector<uint64_t> need;  // position -> positions that must come first
+  uint64_t TaskMask(uint64_t positions) const {
+    uint64_t m = 0;
+    for (size_t i = 0; i < task.size(); ++i)
+      if (positions >> i & 1) m |= uint64_t{1} << task[i];
+    return m;
+  }
+};
+
+std::optional<Dag> MakeDag(const model::PrecedenceGraph& g, std::string* why) {
+  if (!g.acyclic()) {
+    *why = "the precedence graph has a cycle";
+    return std::nullopt;
+  }
+  if (g.tasks.size() > 63) {
+    *why = "more than 63 tasks";
+    return std::nullopt;
+  }
+  Dag d;
+  d.task = g.tasks;
+  d.need.assign(d.task.size(), 0);
+  for (const model::PrecedenceEdge& e : g.edges) {
+    auto a = std::find(d.task.begin(), d.task.end(), e.before);
+    auto b = std::find(d.task.begin(), d.task.end(), e.after);
+    if (a == d.task.end() || b == d.task.end()) continue;
+    d.need[b - d.task.begin()] |= uint64_t{1} << (a - d.task.begin());
+  }
+  for (int t : d.task) {
+    if (t >= 64) {
+      *why = "a task index beyond 63";
+      return std::nullopt;
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+std::optional<uint64_t> CountFeasibleOrders(const model::PrecedenceGraph& precedence,
+                                            OrderFeasibility& feasibility, size_t max_walks,
+                                            std::string* why) {
+  std::optional<Dag> dag = MakeDag(precedence, why);
+  if (!dag) return std::nullopt;
+  const size_t n = dag->task.size();
+  const size_t start = feasibility.walks();
+  // Orders of the set S (positions) ending with `last` (position; n for the empty set).
+  std::map<std::pair<uint64_t, size_t>, uint64_t> ways{{{0, n}, 1}};
+  for (size_t size = 0; size < n; ++size) {
+    std::map<std::pair<uint64_t, size_t>, uint64_t> next;
+    for (const auto& [key, count] : ways) {
+      const auto [set, last] = key;
+      for (size_t j = 0; j < n; ++j) {
+        if ((set >> j & 1) || (dag->need[j] & ~set)) continue;
+        int last_task = last == n ? -1 : dag->task[last];
+        if (!feasibility.Feasible(dag->TaskMask(set), last_task, dag->task[j])) continue;
+        if (feasibility.walks() - start > max_walks) {
+          *why = "checking the transfers would take more than " + std::to_string(max_walks) +
+                 " task walks";
+          return std::nullopt;
+        }
+        next[{set | uint64_t{1} << j, j}] += count;
+      }
+    }
+    ways = std::move(next);
+  }
+  uint64_t total = 0;
+  for (const auto& [key, count] : ways) total += count;
+  return total;
+}
+
+std::vector<int> FeasibleOrder(const model::PrecedenceGraph& precedence,
+                               OrderFeasibility& feasibility, const std::vector<int>& preferred,
+                               size_t max_walks) {
+  std::string why;
+  std::optional<Dag> dag = MakeDag(precedence, &why);
+  if (!dag) return {};
+  const size_t n = dag->task.size();
+  // Positions in the preferred order first, then the rest in graph order.
+  std::vector<size_t> rank;
+  for (int t : preferred) {
+    auto it = std::find(dag->task.begin(), dag->task.end(), t);
+    if (it != dag->task.end()) rank.push_back(it - dag->task.begin());
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (std::find(rank.begin(), rank.end(), i) == rank.end()) rank.push_back(i);
+  const size_t start = feasibility.walks();
+  std::set<std::pair<uint64_t, size_t>> dead;  // (set, last) with no feasible completion
+  std::vector<size_t> order;
+  std::function<bool(uint64_t, size_t)> extend = [&](uint64_t set, size_t last) {
+    if (order.size() == n) return true;
+    if (dead.count({set, last}) || feasibility.walks() - start > max_walks) return false;
+    for (size_t j : rank) {
+      if ((set >> j & 1) || (dag->need[j] & ~set)) continue;
+      int last_task = last == n ? -1 : dag->task[last];
+      if (!feasibility.Feasible(dag->TaskMask(set), last_task, dag->task[j])) continue;
+      order.push_back(j);
+      if (extend(set | uint64_t{1} << j, j)) return true;
+      order.pop_back();
+    }
+    dead.insert({set, last});
+    return false;
+  };
+  if (!extend(0, n)) return {};
+  std::vector<int> out;
+  for (size_t j : order) out.push_back(dag->task[j]);
+  return out;
 }
 
 }  // namespace tcc::motion

@@ -6,6 +6,7 @@
 
 #include "tcc/infer/assembly_graphs.h"
 #include "tcc/pipeline/anchor.h"
+#include "tcc/pipeline/transfers.h"
 #include "tcc/plan/anchor.h"
 #include "tcc/resolve/resolve.h"
 
@@ -39,8 +40,7 @@ std::vector<std::string> RunOrder(const model::ResolvedProgram& program,
 }
 
 // The instances a human agent does (the schedule's assignment, else the task's `agent:`).
-std::set<std::string> ByHuman(const model::Project& project,
-                              const model::ResolvedProgram& program,
+std::set<std::string> ByHuman(const model::Project& project, const model::ResolvedProgram& program,
                               const std::optional<model::Schedule>& schedule) {
   auto human = [&](const std::string& agent) {
     for (const model::Agent& a : project.cell.agents) {
@@ -60,6 +60,40 @@ std::set<std::string> ByHuman(const model::Project& project,
     if (human(agent)) out.insert(i.path);
   }
   return out;
+}
+
+// The transfers (spec/motion.md), planned in the cell as it is at each step. When the plan's
+// order has an impossible transfer and another order has none, that order is taken (a note
+// says so) and the schedule made again for it.
+void PlanProjectTransfers(CheckedProject& c, const CheckOptions& options, DiagnosticEngine& diags) {
+  const model::Project& project = *c.analyzed.analysis.project;
+  motion::TransferOptions to;
+  to.planner = options.planner;
+  to.by_human = ByHuman(project, *c.program, c.schedule);
+  DiagnosticEngine first;
+  model::ResolvedProgram planned = *c.program;
+  std::vector<motion::Transfer> transfers =
+      motion::PlanTransfers(project, planned, c.order, to, first);
+  // Another order only when there is one.
+  std::optional<std::string> orders = infer::CountSequences(c.analyzed.analysis.precedence);
+  if (first.has_errors() && c.schedule && !c.program->workflow.present && orders != "1") {
+    plan::PlanOptions po =
+        WithFeasibleTransfers(c.analyzed.analysis, *c.program, plan::PlanOptions{}, diags);
+    DiagnosticEngine quiet;  // the first plan reported its findings
+    std::optional<model::Schedule> s =
+        po.order.empty() ? std::nullopt : PlanSchedule(c.analyzed.analysis, po, quiet);
+    if (s) {
+      c.schedule = std::move(s);
+      c.order = RunOrder(*c.program, c.schedule);
+      to.by_human = ByHuman(project, *c.program, c.schedule);
+      planned = *c.program;
+      first = DiagnosticEngine();
+      transfers = motion::PlanTransfers(project, planned, c.order, to, first);
+    }
+  }
+  ReplayDiagnostics(first, diags);
+  *c.program = std::move(planned);
+  c.transfers = std::move(transfers);
 }
 
 }  // namespace
@@ -130,14 +164,8 @@ CheckedProject CheckProject(const std::string& path, const CheckOptions& options
                                         c.analyzed.contexts.ForResolve(), ro, diags);
     c.stopped = options.stop_after == StopAfter::kResolve;
     c.order = RunOrder(*c.program, c.schedule);
-    // The transfers (spec/motion.md): planned in the cell as it is at each step.
-    if (!c.stopped && options.plan_transfers && options.report_assembly && !errors()) {
-      motion::TransferOptions to;
-      to.planner = options.planner;
-      to.by_human = ByHuman(*c.analyzed.analysis.project, *c.program, c.schedule);
-      c.transfers = motion::PlanTransfers(*c.analyzed.analysis.project, *c.program, c.order, to,
-                                          diags);
-    }
+    if (!c.stopped && options.plan_transfers && options.report_assembly && !errors())
+      PlanProjectTransfers(c, options, diags);
   }
   return finish();
 }

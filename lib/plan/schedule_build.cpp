@@ -239,7 +239,8 @@ model::Plan Finished(PlanBuild& b) { return std::move(static_cast<model::Plan&>(
 // The allocation's order and agents as the schedule's sequence.
 void ApplyAllocation(const plan::AllocationResult& r, SequenceObjective cost, PlanBuild& b) {
   b.agent_of = r.agent;
-  if (cost == SequenceObjective::kMakespan && b.sequence.method != "workflow") {
+  if (cost == SequenceObjective::kMakespan && b.sequence.method != "workflow" &&
+      b.sequence.method != "transfers") {
     b.sequence.order = r.order;
     b.sequence.cost = "makespan";
     b.sequence.value = plan::TicksToSeconds(r.makespan_max);
@@ -297,7 +298,11 @@ std::optional<model::Plan> BuildPlan(const model::Project& p,
   if (!ok) return std::nullopt;
   plan::SequenceProblem sp = SequenceProblemOf(p, geometry, b, options.cost);
   b.sequence.cost = CostName(options.cost);
-  if (!fixed.empty()) {
+  if (fixed.empty() && !options.order.empty()) {
+    b.sequence.order = options.order;
+    b.sequence.method = "transfers";  // set like a workflow's: an allocation for this order
+    b.sequence.exact = options.cost == SequenceObjective::kNone;
+  } else if (!fixed.empty()) {
     b.sequence.order = fixed;
     b.sequence.method = "workflow";
     b.sequence.exact = options.cost == SequenceObjective::kNone;
@@ -317,7 +322,8 @@ std::optional<model::Plan> BuildPlan(const model::Project& p,
   if (!BuildAllocation(p, b, diags)) return std::nullopt;
   b.allowed = b.allocation.allowed;
   plan::AllocationResult r =
-      options.cost == SequenceObjective::kMakespan && b.sequence.method != "workflow"
+      options.cost == SequenceObjective::kMakespan && b.sequence.method != "workflow" &&
+              b.sequence.method != "transfers"
           ? plan::AllocateAndOrder(b.allocation, options.allocation)
           : plan::AllocateForOrder(b.allocation, b.sequence.order, options.allocation);
   if (!r.feasible) return std::nullopt;

@@ -628,7 +628,7 @@ def ikea_upside_down(root, data):
     found = [d for d in diagnostics(c.stderr) if d[3] == "TCC1070"]
     expect("ikea table upside down, a cage over leg4: its transfer is impossible, at its task, "
            "naming the cage", c.returncode == 1 and len(found) == 1 and
-           found[0][0] == line_of(text, "attach_leg4:") and "in the way: 'cage'" in c.stderr and
+           found[0][0] == line_of(text, "leg4: {task: attach_leg4") and "in the way: 'cage'" in c.stderr and
            "'cage' is fixed at this step" in c.stderr, c.stderr[:3000])
 
 

@@ -2,7 +2,7 @@
 """Every shipped example's robots are within reach and limits (spec/format.md "Robot models").
 
 For each examples/*/workflow.yaml: every robot agent names a model of spec/std/robots.yaml and
-a base; `tcc check` reports no robot diagnostic (TCC1060..TCC1079, the unchecked note
+a base; `tcc check` reports no robot diagnostic (TCC1060..TCC1069, the unchecked note
 included); and, recomputed here from the compiled bundle's folded state machines, every
 constant target pose lies within the model's reach of the base and on or above the table, and
 every speed within the model's tool speed. Then the check has to fire on the real example:
@@ -92,7 +92,7 @@ def main():
             expect(f"{ex}: robot {name} names a standard model", a.get("model") in models, str(a))
             expect(f"{ex}: robot {name} has a base", "base" in a, str(a))
         p = subprocess.run([args.tcc, "check", "--color=never", wf], capture_output=True, text=True)
-        robot_codes = re.findall(r"\[TCC10[67]\d\]", p.stderr)
+        robot_codes = re.findall(r"\[TCC106\d\]", p.stderr)  # 1060-1069: robot models
         expect(f"{ex}: tcc check is clean of robot diagnostics", p.returncode == 0 and not robot_codes,
                p.stderr)
         with tempfile.TemporaryDirectory() as tmp:

@@ -27,6 +27,8 @@ void RegisterCheck(CLI::App& app, Commands& commands) {
   cmd->add_option("--world", opts->world,
                   "world file the part templates are anchored to (default: the workflow's world:)");
   cmd->add_flag("--no-std", opts->no_std, "do not load the standard library");
+  cmd->add_flag("--no-transfers", opts->no_transfers,
+                "do not plan the transfers between tasks (faster; nothing checks them)");
   AddDiagOptions(cmd, &opts->diag);
   cmd->callback([opts, &commands] { commands.exit_code = RunCheckCommand(*opts); });
 }
@@ -39,6 +41,7 @@ int RunCheckCommand(const CheckCommandOptions& opts) {
   options.load.project_root = opts.project_root;
   options.load.load_prelude = !opts.no_std;
   options.report_assembly = !opts.no_assembly;
+  options.plan_transfers = !opts.no_transfers;
   options.profile = opts.profile;
   options.world = opts.world;
   std::vector<pipeline::CheckedProject> results =

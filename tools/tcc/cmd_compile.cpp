@@ -40,6 +40,7 @@ struct CompileCommandOptions {
   std::string profile;
   std::string world;
   bool no_std = false;
+  bool no_transfers = false;
   DiagOutputOptions diag;
 };
 
@@ -52,6 +53,7 @@ int RunCompileCommand(const CompileCommandOptions& o) {
   options.check.profile = o.profile;
   options.check.world = o.world;
   options.check.load.load_prelude = !o.no_std;
+  options.check.plan_transfers = !o.no_transfers;
   std::stringstream list(o.emit);
   for (std::string item; std::getline(list, item, ',');) {
     if (item.empty()) continue;
@@ -104,6 +106,8 @@ void RegisterCompile(CLI::App& app, Commands& commands) {
   cmd->add_option("--world", o->world,
                   "world file the part templates are anchored to (default: the workflow's world:)");
   cmd->add_flag("--no-std", o->no_std, "do not load the standard library");
+  cmd->add_flag("--no-transfers", o->no_transfers,
+                "do not plan the transfers between tasks: they stay straight lines, unchecked");
   AddDiagOptions(cmd, &o->diag);
   cmd->callback([o, &commands] { commands.exit_code = RunCompileCommand(*o); });
 }

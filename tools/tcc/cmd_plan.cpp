@@ -6,6 +6,7 @@
 
 #include "tcc/model/units.h"
 #include "tcc/pipeline/plan.h"
+#include "tcc/pipeline/transfers.h"
 
 #include "commands.h"
 
@@ -103,6 +104,7 @@ void RegisterPlan(CLI::App& app, Commands& commands) {
   auto cost = std::make_shared<std::string>();
   auto dispatch = std::make_shared<std::string>();
   auto flags = std::make_shared<std::array<bool, 3>>();  // sequence, stn, schedule
+  auto no_transfers = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "plan", "assembly planning: graphs, feasible sequences, sequence, STN, schedule, dispatch");
   AddAssemblyOptions(cmd, opts.get());
@@ -130,11 +132,14 @@ void RegisterPlan(CLI::App& app, Commands& commands) {
   for (CLI::Option* a : modes)
     for (CLI::Option* b : modes)
       if (a != b) a->excludes(b);
+  cmd->add_flag("--no-transfers", *no_transfers,
+                "do not plan transfers: --sequences count and the order count every order the "
+                "precedence graph allows (faster)");
   cmd->add_option("--format", *format,
                   "output format: text (default), json (NetworkX node-link for graphs), dot "
                   "(graphs) or svg (a Gantt chart of --schedule)")
       ->check(CLI::IsMember({"text", "json", "dot", "svg"}));
-  cmd->callback([opts, graph, sequences, format, cost, dispatch, flags, &commands] {
+  cmd->callback([opts, graph, sequences, format, cost, dispatch, flags, no_transfers, &commands] {
     pipeline::OutputFormat f = *format == "json"  ? pipeline::OutputFormat::kJson
                                : *format == "dot" ? pipeline::OutputFormat::kDot
                                : *format == "svg" ? pipeline::OutputFormat::kSvg
@@ -163,25 +168,42 @@ void RegisterPlan(CLI::App& app, Commands& commands) {
           *opts,
           [&](const pipeline::AssemblyAnalysis& a, SourceManager& sources,
               DiagnosticEngine& diags) -> std::string {
-            if (!events.empty()) return pipeline::RunDispatch(a, so, events, f, sources, diags);
+            plan::PlanOptions po = so;
+            if (!*no_transfers) {
+              // An order whose transfers are feasible (spec/motion.md), when the program
+              // resolves; `tcc check` reports what does not.
+              std::string why;
+              if (std::optional<model::ResolvedProgram> program =
+                      pipeline::ResolveForTransfers(a, sources, &why))
+                po = pipeline::WithFeasibleTransfers(a, *program, so, diags);
+            }
+            if (!events.empty()) return pipeline::RunDispatch(a, po, events, f, sources, diags);
             if (want_sequence) {
-              std::optional<model::Sequence> q = pipeline::PlanSequence(a, so, diags);
+              std::optional<model::Sequence> q = pipeline::PlanSequence(a, po, diags);
               return q ? pipeline::RenderSequence(a, *q, f) : "";
             }
             if (want_stn) {
-              std::optional<model::Stn> n = pipeline::PlanStn(a, so, diags);
+              std::optional<model::Stn> n = pipeline::PlanStn(a, po, diags);
               return n ? pipeline::RenderStn(*n) : "";
             }
-            std::optional<model::Schedule> sc = pipeline::PlanSchedule(a, so, diags);
+            std::optional<model::Schedule> sc = pipeline::PlanSchedule(a, po, diags);
             return sc ? pipeline::RenderSchedule(*sc, f) : "";
           });
       return;
     }
-    bool count = !sequences->empty();
+    if (!sequences->empty()) {
+      bool transfers = !*no_transfers;
+      commands.exit_code =
+          RunAnalysisAndPlan(*opts, [&](const pipeline::AssemblyAnalysis& a, SourceManager& sources,
+                                        DiagnosticEngine& diags) {
+            return pipeline::RenderSequenceCount(a, transfers, sources, diags, f);
+          });
+      return;
+    }
     pipeline::GraphKind kind =
         *graph == "liaison" ? pipeline::GraphKind::kLiaison : pipeline::GraphKind::kPrecedence;
     commands.exit_code = RunAssemblyCommand(*opts, [&](const pipeline::AssemblyAnalysis& a) {
-      return count ? pipeline::RenderSequenceCount(a, f) : pipeline::RenderGraph(a, kind, f);
+      return pipeline::RenderGraph(a, kind, f);
     });
   });
 }

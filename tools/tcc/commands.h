@@ -25,6 +25,7 @@ struct CheckCommandOptions {
   bool verbose = false;
   bool no_assembly = false;
   bool no_std = false;
+  bool no_transfers = false;
   DiagOutputOptions diag;
 };
 int RunCheckCommand(const CheckCommandOptions& options);

@@ -17,3 +17,5 @@ parts:
   a: {features: {top: {frame: {position: [0, 0, 10 mm]}}}}
 tasks:
   t: {type: hold, part: a, skill: nudge, params: {goal: {position: [0, 0, 10 mm]}, speed: 0.2 m/s}}
+# The goal's tool points up: the work surface is far under the gripper.
+cell: {table: {height: -500 mm}}

@@ -10,3 +10,5 @@ parts:
       shaft: {axis: [0, 0, 1], radius: 5 mm, center: [0, 0, 0], parameterrange: [0, 6.283185, 0, 20 mm]}
 tasks:
   insert_peg: {type: insert, peg: peg.shaft, hole: plate.hole}
+# The peg goes in from below: the work surface is far under it.
+cell: {table: {height: -500 mm}}

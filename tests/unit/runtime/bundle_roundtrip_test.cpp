@@ -63,6 +63,11 @@ TEST_CASE("every example's bundle reads back into the model and writes out byte 
     testing::DiagCapture diags;
     pipeline::RunCompile(workflow.string(), options, sources, diags);
     REQUIRE_FALSE(diags.has_errors());
+    // The airplane's wing is found at run time, so its transfers cannot be planned (notes).
+    if (name == "airplane") {
+      diags.Expect(DiagCode::kTransferNotPlanned, "'pregrasp'");
+      diags.Expect(DiagCode::kTransferNotPlanned, "'preplace'");
+    }
     std::string written = ReadText(out / name / "bundle.json");
     REQUIRE_FALSE(written.empty());
     CHECK(ReadAndWrite(written, name + "/bundle.json") == written);

@@ -31,13 +31,6 @@ struct PlacedScratch {
 double PlacedDistance(const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
                       const Pose& b_pose, double max_distance, PlacedScratch& scratch);
 
-/// A lower bound of the distance between the surfaces of \p a and \p b (0 when they touch or
-/// cross), within \p abs_err of the true distance: FCL's distance query on the OBBRSS trees,
-/// whose bounds stay tight next to large triangles (a box's faces, a wall), where
-/// PlacedDistance's axis-aligned boxes do not.
-double MeshDistanceBound(const CollisionMesh& a, const Pose& a_pose, const CollisionMesh& b,
-                         const Pose& b_pose, double abs_err);
-
 /// The deepest of the triangle contacts of two placed surfaces that cross.
 struct Penetration {
   Vec3 point = Vec3::Zero();   // cell frame

@@ -55,9 +55,9 @@ struct TransferPath {
   /// kStartBlocked, kGoalBlocked: what the body touches there; kNoPath: what the straight
   /// line runs into. Obstacle names, and "the table"; sorted, without repeats.
   std::vector<std::string> blocking;
-  double seconds = 0;     // planning time
-  size_t checks = 0;      // body poses checked for collision
-  double length = 0;      // of the path's tool positions (m)
+  double seconds = 0;  // planning time
+  size_t checks = 0;   // body poses checked for collision
+  double length = 0;   // of the path's tool positions (m)
   double straight_length = 0;
 };
 

@@ -24,6 +24,10 @@ struct PlanOptions {
   /// Also the agents and windows of every task (the plan's STN solved). Without, only the
   /// sequence (with its agents for kMakespan, whose order comes from the allocation).
   bool schedule = true;
+  /// The order to take (task indices, every task once, respecting the precedence graph), as
+  /// a workflow's would be: the order whose transfers lib/motion found feasible. Empty: the
+  /// plan chooses.
+  std::vector<int> order;
 };
 
 /// The plan of \p project's tasks under \p precedence (its direct edges), the cell's agents and
