@@ -6,6 +6,6 @@ tcc_add_library(emit
           schedule_writer.cpp skill_yaml.cpp svg_graph.cpp task_geometry_writer.cpp teaching_writer.cpp
           urscript_writer.cpp values.cpp yaml_out.cpp
           anchor_writer.cpp compile_outputs.cpp formats.cpp provenance.cpp stn_writer.cpp
-          summary_writer.cpp
+          summary_writer.cpp transfer_svg.cpp
   PUBLIC_DEPS tcc::model tcc::support nlohmann_json::nlohmann_json
   PRIVATE_DEPS assimp::assimp)

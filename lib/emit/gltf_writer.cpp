@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
@@ -31,9 +33,57 @@ aiColor4D Colour(size_t i) {
   return aiColor4D(c[0], c[1], c[2], 1.0f);
 }
 
+// The paths' two materials, unlit (KHR_materials_unlit) and apart from the parts' palette.
+aiMaterial* PathMaterial(bool carrying) {
+  aiMaterial* mat = new aiMaterial();
+  aiString name(carrying ? "transfer carrying" : "transfer empty");
+  mat->AddProperty(&name, AI_MATKEY_NAME);
+  aiColor4D c =
+      carrying ? aiColor4D(0.90f, 0.10f, 0.10f, 1.0f) : aiColor4D(0.10f, 0.25f, 0.95f, 1.0f);
+  mat->AddProperty(&c, 1, AI_MATKEY_COLOR_DIFFUSE);
+  mat->AddProperty(&c, 1, AI_MATKEY_BASE_COLOR);
+  // As a buffer of the enum's type (not as an int): the exporter reads it as one.
+  aiShadingMode unlit = aiShadingMode_Unlit;
+  mat->AddProperty(&unlit, 1, AI_MATKEY_SHADING_MODEL);
+  return mat;
+}
+
+// A path as line segments (glTF mode LINES, indexed): point i to point i + 1.
+aiMesh* PathMesh(const std::string& name, const std::vector<model::Vec3>& points,
+                 unsigned material) {
+  aiMesh* m = new aiMesh();
+  m->mName = aiString(name);
+  m->mPrimitiveTypes = aiPrimitiveType_LINE;
+  m->mMaterialIndex = material;
+  m->mNumVertices = static_cast<unsigned>(points.size());
+  m->mVertices = new aiVector3D[points.size()];
+  for (size_t v = 0; v < points.size(); ++v) {
+    m->mVertices[v] =
+        aiVector3D(static_cast<ai_real>(points[v].x()), static_cast<ai_real>(points[v].y()),
+                   static_cast<ai_real>(points[v].z()));
+  }
+  m->mNumFaces = static_cast<unsigned>(points.size() - 1);
+  m->mFaces = new aiFace[points.size() - 1];
+  for (unsigned f = 0; f + 1 < points.size(); ++f) {
+    m->mFaces[f].mNumIndices = 2;
+    m->mFaces[f].mIndices = new unsigned[2]{f, f + 1};
+  }
+  return m;
+}
+
+// The path without repeated points (a segment of length zero draws nothing).
+std::vector<model::Vec3> Distinct(const std::vector<model::Vec3>& points) {
+  std::vector<model::Vec3> out;
+  for (const model::Vec3& p : points) {
+    if (out.empty() || (p - out.back()).norm() > 1e-9) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string WriteGlb(const model::Project& project, std::string* error) {
+std::string WriteGlb(const model::Project& project, const std::vector<PathLine>& paths,
+                     std::string* error) {
   auto scene = std::make_unique<aiScene>();
   std::vector<const model::Part*> parts;
   for (const auto& p : project.parts) {
@@ -45,10 +95,28 @@ std::string WriteGlb(const model::Project& project, std::string* error) {
     *error = "no part has a mesh";
     return "";
   }
-  scene->mNumMeshes = static_cast<unsigned>(parts.size());
-  scene->mMeshes = new aiMesh*[parts.size()];
-  scene->mNumMaterials = static_cast<unsigned>(parts.size());
-  scene->mMaterials = new aiMaterial*[parts.size()];
+  std::vector<std::pair<const PathLine*, std::vector<model::Vec3>>> lines;
+  bool used[2] = {false, false};  // the empty and the carrying material
+  for (const PathLine& l : paths) {
+    std::vector<model::Vec3> points = Distinct(l.points);
+    if (points.size() < 2) continue;
+    used[l.carrying] = true;
+    lines.emplace_back(&l, std::move(points));
+  }
+  // Materials: the parts', then the paths' that are used (an unused one would be reported).
+  unsigned path_material[2] = {0, 0};
+  unsigned num_materials = static_cast<unsigned>(parts.size());
+  for (int c = 0; c < 2; ++c) {
+    if (used[c]) path_material[c] = num_materials++;
+  }
+  size_t num_meshes = parts.size() + lines.size();
+  scene->mNumMeshes = static_cast<unsigned>(num_meshes);
+  scene->mMeshes = new aiMesh*[num_meshes];
+  scene->mNumMaterials = num_materials;
+  scene->mMaterials = new aiMaterial*[num_materials];
+  for (int c = 0; c < 2; ++c) {
+    if (used[c]) scene->mMaterials[path_material[c]] = PathMaterial(c == 1);
+  }
   // The assembled layout is shifted along x beside the start layout, by the extent of both.
   double min_x = 1e300, max_x = -1e300;
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -95,8 +163,9 @@ std::string WriteGlb(const model::Project& project, std::string* error) {
       model::Pose::FromAxisAngle(model::Vec3::Zero(), model::Vec3::UnitX(), -M_PI / 2);
   scene->mRootNode->mTransformation = ToAi(yup);
   const char* layout_names[] = {"start_layout", "assembled"};
-  scene->mRootNode->mNumChildren = 2;
-  scene->mRootNode->mChildren = new aiNode*[2];
+  unsigned num_children = lines.empty() ? 2 : 3;
+  scene->mRootNode->mNumChildren = num_children;
+  scene->mRootNode->mChildren = new aiNode*[num_children];
   for (int l = 0; l < 2; ++l) {
     aiNode* layout = new aiNode(layout_names[l]);
     layout->mParent = scene->mRootNode;
@@ -116,6 +185,24 @@ std::string WriteGlb(const model::Project& project, std::string* error) {
       layout->mChildren[i] = n;
     }
     scene->mRootNode->mChildren[l] = layout;
+  }
+  // The paths, in the cell frame as the start layout is (one node and one mesh each).
+  if (!lines.empty()) {
+    aiNode* group = new aiNode("transfers");
+    group->mParent = scene->mRootNode;
+    group->mNumChildren = static_cast<unsigned>(lines.size());
+    group->mChildren = new aiNode*[lines.size()];
+    for (size_t k = 0; k < lines.size(); ++k) {
+      const PathLine& l = *lines[k].first;
+      unsigned mesh = static_cast<unsigned>(parts.size() + k);
+      scene->mMeshes[mesh] = PathMesh(l.name, lines[k].second, path_material[l.carrying]);
+      aiNode* n = new aiNode(l.name);
+      n->mParent = group;
+      n->mNumMeshes = 1;
+      n->mMeshes = new unsigned[1]{mesh};
+      group->mChildren[k] = n;
+    }
+    scene->mRootNode->mChildren[2] = group;
   }
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), "glb2");

@@ -1,9 +1,14 @@
 #include "tcc/emit/report_writer.h"
 
+#include <cmath>
+
 #include "tcc/emit/resolved_writer.h"
 #include "tcc/emit/svg_graph.h"
+#include "tcc/support/number_format.h"
 #include "tcc/support/strings.h"
 #include "tcc/support/text_escape.h"
+
+#include "transfer_svg.h"
 
 namespace tcc::emit {
 
@@ -117,6 +122,35 @@ std::string Graphs(const ReportInput& in) {
   return s;
 }
 
+std::string Mm(double metres) { return FormatFixed(std::round(metres * 1e4) / 10 + 0.0, 1); }
+
+std::string Transfers(const ReportInput& in) {
+  std::string s = "<h2 id=\"transfers\">Transfers</h2>\n";
+  if (in.transfers.empty()) return s + "<p class=\"muted\">no transfers</p>\n";
+  s += "<table><tr><th>step</th><th>task</th><th>state</th><th>carrying</th><th>path</th><th>via "
+       "poses</th><th>length (mm)</th><th>straight line (mm)</th></tr>\n";
+  for (const ReportTransfer& t : in.transfers) {
+    bool known = t.kind != ReportTransfer::Kind::kNotPlanned;
+    const char* path = t.kind == ReportTransfer::Kind::kStraight  ? "straight"
+                       : t.kind == ReportTransfer::Kind::kPlanned ? "planned"
+                                                                  : "not planned";
+    s += "<tr><td>" + std::to_string(t.step) + "</td><td>" + XmlEscape(t.task) + "</td><td>" +
+         XmlEscape(t.state) + "</td><td>" + (t.part.empty() ? "—" : XmlEscape(t.part)) +
+         "</td><td>" + path +
+         (known ? "" : " <span class=\"muted\">(an end is known only at run time)</span>") +
+         "</td><td>" + (known ? std::to_string(t.via) : "—") + "</td><td>" +
+         (known ? Mm(t.length) : "—") + "</td><td>" + (known ? Mm(t.straight_length) : "—") +
+         "</td></tr>\n";
+  }
+  s += "</table>\n";
+  std::string svg = TransfersSvg(*in.project, in.transfers);
+  if (!svg.empty())
+    s += "<p class=\"src\">The tool's paths (cell frame); the parts' bounding boxes assembled, and "
+         "at their start lighter. Hover a path for its step.</p>\n" +
+         svg;
+  return s;
+}
+
 }  // namespace
 
 std::string WriteReportHtml(const ReportInput& in) {
@@ -132,8 +166,9 @@ std::string WriteReportHtml(const ReportInput& in) {
        XmlEscape(in.profile) + "; sources " + XmlEscape(in.source_hash) + "</p>\n";
   s += "<p><a href=\"#sequence\">sequence</a> · <a href=\"#schedule\">schedule</a> · <a "
        "href=\"#parameters\">parameters</a> · "
-       "<a href=\"#graphs\">graphs</a> · <a href=\"#diagnostics\">diagnostics</a></p>\n";
-  s += Sequence(in) + Schedule(in) + Parameters(in) + Graphs(in);
+       "<a href=\"#graphs\">graphs</a> · <a href=\"#transfers\">transfers</a> · <a "
+       "href=\"#diagnostics\">diagnostics</a></p>\n";
+  s += Sequence(in) + Schedule(in) + Parameters(in) + Graphs(in) + Transfers(in);
   s += "<h2 id=\"diagnostics\">Diagnostics</h2>\n";
   s += in.diagnostics.empty() ? "<p class=\"muted\">none</p>\n"
                               : "<pre>" + XmlEscape(in.diagnostics) + "</pre>\n";

@@ -21,6 +21,50 @@ bool Wants(const CompileOptions& o, const char* what) {
   return o.emit.empty() || o.emit.count(what);
 }
 
+// A transfer whose path lib/motion found (not one with an end known only at run time).
+bool HasPath(const motion::Transfer& t) {
+  return t.planned && t.path.status == motion::TransferPath::Status::kFound &&
+         t.path.poses.size() >= 2;
+}
+
+std::vector<model::Vec3> Positions(const std::vector<model::Pose>& poses) {
+  std::vector<model::Vec3> out;
+  for (const model::Pose& p : poses) out.push_back(p.position);
+  return out;
+}
+
+// The transfers as the scene draws them: one line for each found path.
+std::vector<emit::PathLine> PathLines(const std::vector<motion::Transfer>& transfers) {
+  std::vector<emit::PathLine> out;
+  for (const motion::Transfer& t : transfers) {
+    if (!HasPath(t)) continue;
+    out.push_back({"transfer " + t.task + "/" + t.state, !t.part.empty(), Positions(t.path.poses)});
+  }
+  return out;
+}
+
+// The transfers as the report lists them. Planning times are left out: they differ per run.
+std::vector<emit::ReportTransfer> ReportTransfers(const std::vector<motion::Transfer>& transfers) {
+  std::vector<emit::ReportTransfer> out;
+  for (const motion::Transfer& t : transfers) {
+    emit::ReportTransfer r;
+    r.step = t.step;
+    r.task = t.task;
+    r.state = t.state;
+    r.part = t.part;
+    if (HasPath(t)) {
+      r.kind = t.path.straight ? emit::ReportTransfer::Kind::kStraight
+                               : emit::ReportTransfer::Kind::kPlanned;
+      r.via = t.path.poses.size() - 2;
+      r.length = t.path.length;
+      r.straight_length = t.path.straight_length;
+      r.points = Positions(t.path.poses);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace
 
 CompileResult RunCompile(const std::string& path, const CompileOptions& options,
@@ -81,7 +125,7 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
   }
   if (Wants(options, "gltf")) {
     std::string error;
-    std::string glb = emit::WriteGlb(*project, &error);
+    std::string glb = emit::WriteGlb(*project, PathLines(checked.transfers), &error);
     if (glb.empty()) {
       diags.Report(Severity::kNote, DiagCode::kStageNotAvailable, SourceLoc{},
                    "no glTF scene: " + error);
@@ -104,6 +148,7 @@ CompileResult RunCompile(const std::string& path, const CompileOptions& options,
     } else {
       rep.schedule_note = "no schedule: the plan could not be made (see the diagnostics)";
     }
+    rep.transfers = ReportTransfers(checked.transfers);
     rep.diagnostics = emit::DiagnosticsText(diags, sources, project->entry_path);
     if (!w.Write("report.html", emit::WriteReportHtml(rep))) return result;
   }
