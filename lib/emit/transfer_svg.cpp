@@ -126,7 +126,19 @@ std::string TransfersSvg(const model::Project& project,
       o += "<line x1=\"" + Px(left) + "\" y1=\"" + Px(py(table)) + "\" x2=\"" + Px(left + view_w) +
            "\" y2=\"" + Px(py(table)) + "\" stroke=\"#999999\" stroke-dasharray=\"4 3\"/>\n";
     }
-    for (const Footprint& f : prints) {
+    // The start footprints first, then the assembled ones; larger before smaller, so that a
+    // part standing on another shows.
+    std::vector<const Footprint*> order;
+    for (const Footprint& f : prints) order.push_back(&f);
+    auto area = [&](const Footprint* f) {
+      return (f->hi.x() - f->lo.x()) * (f->hi[axis] - f->lo[axis]);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](const Footprint* a, const Footprint* b) {
+      if (a->start != b->start) return a->start;
+      return area(a) > area(b);
+    });
+    for (const Footprint* fp : order) {
+      const Footprint& f = *fp;
       double x0 = px(f.lo), x1 = px(f.hi), y0 = py(f.hi), y1 = py(f.lo);
       o += "<rect x=\"" + Px(x0) + "\" y=\"" + Px(y0) + "\" width=\"" + Px(x1 - x0) +
            "\" height=\"" + Px(y1 - y0) + "\"" +
