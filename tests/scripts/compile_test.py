@@ -3,7 +3,8 @@
 the bundle validates against `tcc schema bundle` (when that schema exists), the compiled
 bundle runs to success in `tcc-run --sim --auto --trace` (the compressor's guarded approach ends
 on its force observer and the trace records wrenches) and its trace replays, compiling twice —
-the second time from another working directory — gives byte-identical outputs, and an
+the second time from another working directory — gives byte-identical outputs, the transfer
+paths drawn in scene.glb and report.html are the bundle's (transfer_pictures.py), and an
 unwritable output folder is exit 2 with a message."""
 
 import argparse
@@ -17,6 +18,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import transfer_pictures  # noqa: E402
 import urscript_check  # noqa: E402
 
 FAILURES = []
@@ -124,7 +126,9 @@ def main():
             if os.path.exists(glb):
                 v = subprocess.run(["node", os.path.join(HERE, "validate_gltf.js"), os.path.join(root, ".tcc-tools"), glb],
                                    capture_output=True, text=True)
-                expect(f"{ex}: scene.glb passes the Khronos glTF validator", v.returncode == 0, v.stdout + v.stderr)
+                expect(f"{ex}: scene.glb passes the Khronos glTF validator without warnings",
+                       v.returncode == 0 and " 0 errors, 0 warnings" in v.stdout, v.stdout + v.stderr)
+                transfer_pictures.check(out, expect, ex)
             if schema:
                 with open(os.path.join(out, "bundle.json")) as f:
                     errors = list(schema.iter_errors(json.load(f)))

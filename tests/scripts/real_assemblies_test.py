@@ -17,6 +17,10 @@ import subprocess
 import sys
 import tempfile
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import transfer_pictures  # noqa: E402
+
 FAILURES = []
 SKIPPED = []
 TCC = TCC_RUN = None
@@ -519,7 +523,8 @@ def ikea_upside_down(root, data):
     The carried leg must go around the legs already standing on the top and over those still
     waiting (a straight line runs through them), so every transfer is planned. Every one of the
     24 orders compiles and runs in simulation: every leg ends on the top (within 1 mm), and no
-    move reports a collision. Then a fixed cage over the last leg makes its transfer impossible:
+    move reports a collision. An order with a detour is drawn: scene.glb's lines and the
+    report's Transfers table are the bundle's paths (transfer_pictures.py). Then a fixed cage over the last leg makes its transfer impossible:
     the error names the cage."""
     import itertools
     import xml.etree.ElementTree as ET
@@ -591,7 +596,7 @@ def ikea_upside_down(root, data):
     expect("ikea table upside down: tcc check exits 0", c.returncode == 0, c.stderr[:3000])
     count = sequence_count(p)
     expect("ikea table upside down: all 24 orders are feasible with their transfers", count == 24, count)
-    planned, worst, collisions, failed = 0, 0.0, [], []
+    planned, worst, collisions, failed, detour_order = 0, 0.0, [], [], None
     for order in itertools.permutations(legs):
         write(list(order))
         k = p.compile()
@@ -600,7 +605,10 @@ def ikea_upside_down(root, data):
             continue
         with open(os.path.join(p.dir, "out", "bundle.json")) as f:
             bundle = json.load(f)
-        planned += sum(1 for t in bundle["tasks"] for s in t["fsm"]["states"] if s.get("via"))
+        vias = sum(1 for t in bundle["tasks"] for s in t["fsm"]["states"] if s.get("via"))
+        planned += vias
+        if vias and detour_order is None:
+            detour_order = list(order)
         r, events = p.sim()
         end = [e for e in events if e.get("ev") == "end"]
         hits = [e for e in events if "collision" in json.dumps(e)]
@@ -619,6 +627,16 @@ def ikea_upside_down(root, data):
     expect("ikea table upside down: no move of any order reports a collision", not collisions, collisions[:2])
     expect("ikea table upside down: the straight lines run through standing legs, so some transfers "
            "go around them", planned > 0, planned)
+
+    # The pictures of an order whose transfers go around something: scene.glb draws the path
+    # through its via poses, the report lists and draws every transfer.
+    if detour_order:
+        write(detour_order)
+        k = p.compile()
+        drawn = transfer_pictures.check(os.path.join(p.dir, "out"), expect, "ikea table upside down (pictures)",
+                                        os.path.join(HERE, "..", "..")) if k.returncode == 0 else 0
+        expect("ikea table upside down: scene.glb and the report draw the paths that go around the legs",
+               drawn > 0, (detour_order, k.stderr[:1500]))
 
     box_shell_stl(os.path.join(p.dir, "meshes", "cage.stl"),
                   ((-0.1, -0.1, 0.0), (0.1, 0.1, 0.75)), ((-0.09, -0.09, 0.01), (0.09, 0.09, 0.74)))
