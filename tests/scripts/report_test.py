@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The HTML report of `tcc compile`: written for every example, self-contained (no scripts, no
 external resources), every inline SVG well-formed XML, and the sections the report promises
-(sequence, schedule, parameters with provenance, graphs, diagnostics)."""
+(sequence, schedule, parameters with provenance, graphs, transfers, diagnostics)."""
 
 import argparse
 import html.parser
@@ -58,7 +58,7 @@ def main():
             c = Checker()
             c.feed(text)
             check(c.scripts == 0 and not c.external, f"{ex}: self-contained (no scripts, no external links)")
-            for section in ("sequence", "schedule", "parameters", "graphs", "diagnostics"):
+            for section in ("sequence", "schedule", "parameters", "graphs", "transfers", "diagnostics"):
                 check(section in c.ids, f"{ex}: has the {section} section")
             svgs = re.findall(r"<svg.*?</svg>", text, re.S)
             check(len(svgs) >= 2, f"{ex}: graphs drawn as inline SVG ({len(svgs)})")
