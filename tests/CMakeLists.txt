@@ -68,6 +68,7 @@ target_link_libraries(tcc_infer_tests PRIVATE tcc::load)
 tcc_unit_test(emit
   unit/emit/fuzzy_writer_test.cpp
   unit/emit/teaching_writer_test.cpp
+  unit/emit/transfer_pictures_test.cpp
   unit/emit/urscript_writer_test.cpp)
 # The URScript test reads and resolves its program through the public load and resolve API.
 target_link_libraries(tcc_emit_tests PRIVATE tcc::load tcc::infer tcc::resolve)
