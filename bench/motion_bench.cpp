@@ -1,0 +1,566 @@
+// Times lib/motion's transfer planning for bench/motion_bench.py, and OMPL's standard setup on
+// the same problems (the baseline). Two modes, each printing one JSON document on stdout:
+//
+//   tcc_motion_bench project WORKFLOW   CheckProject on the workflow: every transfer as the
+//       pipeline planned it (its time, checks, lengths), then each transfer's problem rebuilt
+//       here (the cell as it is at that step, as lib/motion/transfers.cpp walks it), planned
+//       again with PlanTransfer (which must count the same checks: the same problem) and with
+//       the baseline.
+//   tcc_motion_bench clutter            a synthetic cell: fixed boxes and pillars of varied
+//       sizes on the table between the carried parts' starts and their targets; transfers
+//       carrying a part across and going back empty, each planned with PlanTransfer and with
+//       the baseline.
+//
+// The baseline is what a user of OMPL writes: ompl::geometric::SimpleSetup over the SE(3)
+// space with the same bounds, RRTConnect, the default DiscreteMotionValidator at its default
+// resolution, simplifySolution(), and the same validity test (lib/motion's CellChecker, with
+// the margin). It gets the same iteration budget as tcc's planner (and a time cap). Both
+// planners' paths are then checked densely (every 1 mm of travel of the body's farthest
+// point): whether they come within the margin anywhere, and whether they touch anything.
+//
+// OMPL's headers stay in this file (and lib/motion/planner.cpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "tcc/motion/planner.h"
+#include "tcc/motion/transfers.h"
+#include "tcc/pipeline/check.h"
+
+#include "cell_checker.h"  // lib/motion's private header: the validity test both planners use
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using tcc::model::Pose;
+using tcc::model::Vec3;
+using tcc::motion::CellChecker;
+using tcc::motion::PlannerOptions;
+using tcc::motion::TransferPath;
+using tcc::motion::TransferProblem;
+using Json = nlohmann::json;
+using Se3 = ob::SE3StateSpace::StateType;
+
+double Since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Pose ToPose(const ob::State* s) {
+  const auto* st = s->as<Se3>();
+  const auto& r = st->rotation();
+  return Pose{Vec3(st->getX(), st->getY(), st->getZ()),
+              Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized()};
+}
+
+void FromPose(const Pose& p, ob::State* s) {
+  auto* st = s->as<Se3>();
+  st->setXYZ(p.position.x(), p.position.y(), p.position.z());
+  Eigen::Quaterniond q = p.rotation.normalized();
+  st->rotation().x = q.x();
+  st->rotation().y = q.y();
+  st->rotation().z = q.z();
+  st->rotation().w = q.w();
+}
+
+double PathLength(const std::vector<Pose>& poses) {
+  double l = 0;
+  for (size_t i = 1; i < poses.size(); ++i) l += (poses[i].position - poses[i - 1].position).norm();
+  return l;
+}
+
+const char* StatusName(TransferPath::Status s) {
+  switch (s) {
+    case TransferPath::Status::kFound:
+      return "found";
+    case TransferPath::Status::kStartBlocked:
+      return "start_blocked";
+    case TransferPath::Status::kGoalBlocked:
+      return "goal_blocked";
+    case TransferPath::Status::kNoPath:
+      return "no_path";
+  }
+  return "?";
+}
+
+// ---- the dense check of a path -------------------------------------------------------------
+
+struct Dense {
+  bool within_margin = false;  // some pose of the path is within the margin of something
+  bool touches = false;        // some pose of the path touches or crosses something
+};
+
+Dense CheckDensely(const TransferProblem& problem, const std::vector<Pose>& poses, double margin) {
+  Dense out;
+  if (poses.size() < 2) return out;
+  CellChecker with_margin(problem, margin), touching(problem, 1e-9);
+  const double radius = with_margin.radius();
+  for (size_t i = 1; i < poses.size(); ++i) {
+    const Pose& a = poses[i - 1];
+    const Pose& b = poses[i];
+    const double travel =
+        (b.position - a.position).norm() + a.rotation.angularDistance(b.rotation) * radius;
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / 0.001)));
+    for (int k = 0; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      Pose at{a.position + t * (b.position - a.position), a.rotation.slerp(t, b.rotation)};
+      if (!with_margin.Valid(at)) {
+        out.within_margin = true;
+        if (!touching.Valid(at)) {
+          out.touches = true;
+          return out;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// ---- the baseline: OMPL's standard setup ---------------------------------------------------
+
+struct BaselineOptions {
+  int max_iterations = 1000;
+  double max_seconds = 5;
+};
+
+Json Baseline(const TransferProblem& problem, const PlannerOptions& planner,
+              const BaselineOptions& options) {
+  const auto start_clock = std::chrono::steady_clock::now();
+  CellChecker checker(problem, planner.margin);
+  auto space = std::make_shared<ob::SE3StateSpace>();
+  // The same search box as lib/motion/planner.cpp's.
+  tcc::collision::Box box = checker.obstacle_bounds();
+  box.Add(problem.start.position);
+  box.Add(problem.goal.position);
+  const double reach = checker.radius() + 0.1;
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, box.lo[i] - reach);
+    bounds.setHigh(i, box.hi[i] + reach);
+  }
+  bounds.setLow(2, std::max(box.lo.z() - reach, problem.table_height));
+  bounds.setHigh(2, box.hi.z() + reach + planner.headroom);
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  ss.setStateValidityChecker([&checker](const ob::State* s) { return checker.Valid(ToPose(s)); });
+  ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
+  ob::ScopedState<ob::SE3StateSpace> start(space), goal(space);
+  FromPose(problem.start, start.get());
+  FromPose(problem.goal, goal.get());
+  ss.setStartAndGoalStates(start, goal);
+  int iterations = 0;
+  const auto solve_clock = std::chrono::steady_clock::now();
+  ob::PlannerTerminationCondition ptc([&] {
+    return ++iterations > options.max_iterations || Since(solve_clock) > options.max_seconds;
+  });
+  ob::PlannerStatus status = ss.solve(ptc);
+  Json out;
+  const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  std::vector<Pose> poses;
+  if (solved) {
+    ss.simplifySolution();
+    const og::PathGeometric& path = ss.getSolutionPath();
+    for (size_t i = 0; i < path.getStateCount(); ++i) poses.push_back(ToPose(path.getState(i)));
+  }
+  out["seconds"] = Since(start_clock);
+  out["solved"] = solved;
+  out["checks"] = checker.checks();
+  out["iterations"] = iterations;
+  out["length"] = PathLength(poses);
+  out["waypoints"] = poses.size();
+  Dense d = CheckDensely(problem, poses, planner.margin);
+  out["within_margin"] = d.within_margin;
+  out["touches"] = d.touches;
+  return out;
+}
+
+Json Tcc(const TransferProblem& problem, const PlannerOptions& planner) {
+  TransferPath path = tcc::motion::PlanTransfer(problem, planner);
+  Json out;
+  out["status"] = StatusName(path.status);
+  out["straight"] = path.straight;
+  out["seconds"] = path.seconds;
+  out["checks"] = path.checks;
+  out["length"] = path.length;
+  out["straight_length"] = path.straight_length;
+  out["waypoints"] = path.poses.size();
+  Dense d = CheckDensely(problem, path.poses, planner.margin);
+  out["within_margin"] = d.within_margin;
+  out["touches"] = d.touches;
+  return out;
+}
+
+// ---- the transfer problems of a checked project --------------------------------------------
+// A copy of lib/motion/transfers.cpp's walk (which keeps its problems to itself), without the
+// diagnostics: the same problem must make PlanTransfer count the same checks as in the
+// pipeline, which the output records per transfer.
+
+namespace bundle = tcc::bundle;
+namespace model = tcc::model;
+
+const bundle::Transition* NominalExit(const bundle::Fsm& fsm, const std::string& from) {
+  for (const bundle::Transition& t : fsm.transitions) {
+    if (t.from != from || t.on == bundle::kAborted || t.on == bundle::kPreempted) continue;
+    const bundle::State* to = fsm.FindState(t.to);
+    if (!to) continue;
+    if (to->kind == bundle::State::Kind::kFinal && to->outcome != "success") continue;
+    return &t;
+  }
+  return nullptr;
+}
+
+int GripperAction(const bundle::Transition& t) {
+  int action = 0;
+  for (const bundle::Call& c : t.calls) {
+    auto a = c.args.find("action");
+    if (c.call != "gripper" || a == c.args.end()) continue;
+    action = a->second.text == "close" ? 1 : a->second.text == "open" ? -1 : action;
+  }
+  return action;
+}
+
+bool IsAssemblyTask(const model::Task& task) {
+  using T = model::TaskType;
+  return task.type == T::kInsert || task.type == T::kPlace || task.type == T::kScrew ||
+         task.type == T::kPress;
+}
+
+std::set<std::string> ByHuman(const model::Project& project, const model::ResolvedProgram& program,
+                              const std::optional<model::Schedule>& schedule) {
+  auto human = [&](const std::string& agent) {
+    for (const model::Agent& a : project.cell.agents) {
+      if (a.name == agent) return a.kind == model::Agent::Kind::kHuman;
+    }
+    return false;
+  };
+  std::set<std::string> out;
+  for (const model::TaskInstance& i : program.instances) {
+    if (i.task.empty()) continue;
+    std::string agent = project.tasks[project.FindTask(i.task)].agent;
+    if (schedule) {
+      for (const model::ScheduledTask& t : schedule->tasks) {
+        if (t.name == i.task) agent = t.agent;
+      }
+    }
+    if (human(agent)) out.insert(i.path);
+  }
+  return out;
+}
+
+class ProblemWalker {
+ public:
+  ProblemWalker(const model::Project& project, std::set<std::string> by_human)
+      : project_(project), by_human_(std::move(by_human)), tcp_(bundle::Robot{}.home) {
+    for (const model::Part& p : project.parts) poses_.push_back(p.start ? *p.start : p.pose);
+  }
+
+  // The problems of the transfers that are planned, in the order they run.
+  std::vector<TransferProblem> problems;
+
+  void Instance(const model::TaskInstance& inst) {
+    const model::Task* task =
+        inst.task.empty() ? nullptr : &project_.tasks[project_.FindTask(inst.task)];
+    int part = task && task->moving.valid() ? task->moving.part_index : -1;
+    if (by_human_.count(inst.path) || !inst.fsm) {
+      if (part >= 0 && task && IsAssemblyTask(*task)) poses_[part] = project_.parts[part].pose;
+      return;
+    }
+    const bundle::Fsm& fsm = *inst.fsm;
+    std::string state = fsm.initial;
+    for (size_t n = 0; n <= fsm.states.size() && !state.empty(); ++n) {
+      const bundle::State* s = fsm.FindState(state);
+      if (!s || s->kind == bundle::State::Kind::kFinal) break;
+      if (s->kind == bundle::State::Kind::kSkill) Activity(*s);
+      const bundle::Transition* exit = NominalExit(fsm, s->name);
+      if (!exit) break;
+      int g = GripperAction(*exit);
+      if (g > 0 && part >= 0 && held_ < 0) {
+        held_ = part;
+        grip_ = tcp_.Inverse() * poses_[part];
+      } else if (g < 0 && held_ >= 0) {
+        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
+                                                                       : tcp_ * grip_;
+        held_ = -1;
+      }
+      state = exit->to;
+    }
+    if (part >= 0 && task && IsAssemblyTask(*task)) {
+      poses_[part] = project_.parts[part].pose;
+      if (held_ == part) held_ = -1;
+    }
+  }
+
+ private:
+  std::optional<Pose> Goal(const bundle::State& s) const {
+    auto it = s.config.find("goal");
+    if (it == s.config.end() || !it->second.constant ||
+        it->second.constant->type.kind != model::ValueKind::kPose)
+      return std::nullopt;
+    return it->second.constant->pose;
+  }
+
+  void Activity(const bundle::State& s) {
+    if (s.skill != "move_cartesian" && s.skill != "guarded_cartesian") return;
+    std::optional<Pose> goal = Goal(s);
+    if (s.transfer && s.skill == "move_cartesian" && goal && tcp_known_)
+      problems.push_back(Problem(*goal));
+    tcp_known_ = goal.has_value();
+    if (goal) tcp_ = *goal;
+  }
+
+  TransferProblem Problem(const Pose& goal) const {
+    TransferProblem p;
+    p.start = tcp_;
+    p.goal = goal;
+    p.table_height = project_.cell.table_height;
+    const tcc::motion::ToolVolumes& tool = tcc::motion::DefaultToolVolumes();
+    p.body.push_back({"the gripper", &tool.gripper, Pose{}});
+    p.body.push_back({"the wrist", &tool.wrist, Pose{}});
+    auto mesh_of = [&](const model::Part& part) -> const model::Mesh* {
+      if (!part.mesh || part.mesh->mesh_index < 0) return nullptr;
+      return &project_.meshes[part.mesh->mesh_index];
+    };
+    if (held_ >= 0) {
+      const model::Part& part = project_.parts[held_];
+      if (const model::Mesh* m = mesh_of(part)) p.body.push_back({part.name, m, grip_});
+    }
+    for (size_t i = 0; i < project_.parts.size(); ++i) {
+      if (static_cast<int>(i) == held_) continue;
+      const model::Part& part = project_.parts[i];
+      if (const model::Mesh* m = mesh_of(part)) p.obstacles.push_back({part.name, m, poses_[i]});
+    }
+    return p;
+  }
+
+  const model::Project& project_;
+  std::set<std::string> by_human_;
+  std::vector<Pose> poses_;
+  Pose tcp_;
+  bool tcp_known_ = true;
+  int held_ = -1;
+  Pose grip_;
+};
+
+int RunProject(const std::string& workflow, const BaselineOptions& baseline, bool with_baseline) {
+  tcc::SourceManager sources;
+  tcc::DiagnosticEngine diags;
+  tcc::pipeline::CheckOptions options;
+  const auto clock = std::chrono::steady_clock::now();
+  tcc::pipeline::CheckedProject c = tcc::pipeline::CheckProject(workflow, options, sources, diags);
+  const double check_s = Since(clock);
+  Json out;
+  out["workflow"] = workflow;
+  out["check_seconds"] = check_s;
+  out["errors"] = c.errors;
+  out["tasks"] = c.order.size();
+  Json transfers = Json::array();
+  std::vector<TransferProblem> problems;
+  if (c.project() && c.program) {
+    ProblemWalker walker(*c.project(), ByHuman(*c.project(), *c.program, c.schedule));
+    for (const std::string& path : c.order) {
+      for (const model::TaskInstance& inst : c.program->instances) {
+        if (inst.path == path) walker.Instance(inst);
+      }
+    }
+    problems = std::move(walker.problems);
+  }
+  size_t next = 0;
+  for (const tcc::motion::Transfer& t : c.transfers) {
+    Json j;
+    j["task"] = t.task;
+    j["state"] = t.state;
+    j["part"] = t.part;
+    j["step"] = t.step;
+    j["planned"] = t.planned;
+    if (t.planned) {
+      j["status"] = StatusName(t.path.status);
+      j["straight"] = t.path.straight;
+      j["seconds"] = t.path.seconds;
+      j["checks"] = t.path.checks;
+      j["length"] = t.path.length;
+      j["straight_length"] = t.path.straight_length;
+      j["waypoints"] = t.path.poses.size();
+      if (next < problems.size()) {
+        const TransferProblem& p = problems[next++];
+        Json again = Tcc(p, options.planner);
+        again["same_problem"] = again["checks"] == j["checks"];
+        j["tcc_again"] = again;
+        if (with_baseline) j["baseline"] = Baseline(p, options.planner, baseline);
+      }
+    }
+    transfers.push_back(j);
+  }
+  out["transfers"] = transfers;
+  out["problems_rebuilt"] = problems.size();
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+// ---- the synthetic cluttered cell ----------------------------------------------------------
+
+// A closed box of 12 triangles (what a box exported to STL is), centred on the origin.
+tcc::model::Mesh BoxMesh(const Vec3& size) {
+  tcc::model::Mesh m;
+  const Vec3 h = size / 2;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
+                            (i & 4) ? h.z() : -h.z());
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  m.min = -h;
+  m.max = h;
+  return m;
+}
+
+struct ClutterOptions {
+  int obstacles = 60;
+  int transfers = 12;  // each a carry across and a return with the empty gripper
+  unsigned seed = 1;
+};
+
+int RunClutter(const ClutterOptions& clutter, const BaselineOptions& baseline, bool with_baseline) {
+  std::mt19937 rng(clutter.seed);
+  auto uniform = [&rng](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  // Obstacles: boxes and pillars on a jittered grid over x in [-0.3, 0.3], y in [-0.3, 0.3]:
+  // footprints 2 to 8 cm, heights 3 to 40 cm, turned about the vertical.
+  std::vector<tcc::model::Mesh> obstacle_meshes;
+  std::vector<Pose> obstacle_poses;
+  const int columns = static_cast<int>(std::ceil(std::sqrt(clutter.obstacles)));
+  const int rows = (clutter.obstacles + columns - 1) / columns;
+  const double pitch_x = 0.6 / columns, pitch_y = 0.6 / rows;
+  for (int i = 0; i < clutter.obstacles; ++i) {
+    const int cx = i % columns, cy = i / columns;
+    Vec3 size(uniform(0.02, 0.08), uniform(0.02, 0.08), uniform(0.03, 0.40));
+    const double x = -0.3 + (cx + 0.5) * pitch_x + uniform(-0.25, 0.25) * pitch_x;
+    const double y = -0.3 + (cy + 0.5) * pitch_y + uniform(-0.25, 0.25) * pitch_y;
+    obstacle_meshes.push_back(BoxMesh(size));
+    obstacle_poses.push_back(Pose::FromAxisAngle(Vec3(x, y, size.z() / 2), Vec3::UnitZ(),
+                                                 uniform(-std::numbers::pi, std::numbers::pi)));
+  }
+  // Carried parts: a cube, a bar, a plate, a tall block.
+  const std::vector<Vec3> part_sizes = {Vec3(0.04, 0.04, 0.04), Vec3(0.10, 0.03, 0.02),
+                                        Vec3(0.06, 0.06, 0.012), Vec3(0.03, 0.03, 0.10)};
+  std::vector<tcc::model::Mesh> part_meshes;
+  for (const Vec3& s : part_sizes) part_meshes.push_back(BoxMesh(s));
+  const Eigen::Quaterniond down(Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()));
+  const tcc::motion::ToolVolumes& tool = tcc::motion::DefaultToolVolumes();
+  const double lift = 0.05;  // a transfer starts and ends with the part this far above the table
+  PlannerOptions planner;
+  Json out;
+  out["obstacles"] = clutter.obstacles;
+  out["seed"] = clutter.seed;
+  Json transfers = Json::array();
+  Pose tool_at = Pose{Vec3(-0.5, -0.3, 0.3), down};  // where the empty gripper waits
+  for (int k = 0; k < clutter.transfers; ++k) {
+    const int which = k % static_cast<int>(part_meshes.size());
+    const Vec3& size = part_sizes[which];
+    // From the left of the clutter to its right, at a random y and turned about the vertical.
+    const double y0 = uniform(-0.28, 0.28), y1 = uniform(-0.28, 0.28);
+    Pose part_start = Pose::FromAxisAngle(Vec3(-0.45, y0, lift + size.z() / 2), Vec3::UnitZ(),
+                                          uniform(-0.5, 0.5));
+    Pose part_goal =
+        Pose::FromAxisAngle(Vec3(0.45, y1, lift + size.z() / 2), Vec3::UnitZ(), uniform(-0.5, 0.5));
+    // The tool holds the part 5 mm inside its top, pointing down.
+    const Pose grip{Vec3(0, 0, size.z() / 2 - 0.005), Eigen::Quaterniond::Identity()};
+    auto tool_over = [&](const Pose& part) {
+      const Pose top = part * grip;
+      return Pose{top.position, top.rotation * down};
+    };
+    const Pose pick = tool_over(part_start), place = tool_over(part_goal);
+    const Pose in_tool = pick.Inverse() * part_start;
+    for (int leg = 0; leg < 2; ++leg) {
+      TransferProblem p;
+      p.table_height = 0;
+      p.body.push_back({"the gripper", &tool.gripper, Pose{}});
+      p.body.push_back({"the wrist", &tool.wrist, Pose{}});
+      for (size_t i = 0; i < obstacle_meshes.size(); ++i)
+        p.obstacles.push_back(
+            {"obstacle" + std::to_string(i), &obstacle_meshes[i], obstacle_poses[i]});
+      if (leg == 0) {  // empty, from where the tool is to over the next part
+        p.start = tool_at;
+        p.goal = pick;
+      } else {  // carrying the part across
+        p.body.push_back({"part" + std::to_string(which), &part_meshes[which], in_tool});
+        p.start = pick;
+        p.goal = place;
+      }
+      Json j;
+      j["task"] = "transfer" + std::to_string(k + 1);
+      j["part"] = leg == 0 ? "" : "part" + std::to_string(which);
+      j["planned"] = true;
+      Json t = Tcc(p, planner);
+      for (auto& [key, value] : t.items()) j[key] = value;
+      if (with_baseline) j["baseline"] = Baseline(p, planner, baseline);
+      transfers.push_back(j);
+    }
+    tool_at = place;
+  }
+  out["transfers"] = transfers;
+  std::cout << out.dump() << "\n";
+  return 0;
+}
+
+int Usage() {
+  std::fprintf(stderr,
+               "usage: tcc_motion_bench project WORKFLOW [options]\n"
+               "       tcc_motion_bench clutter [--obstacles N] [--transfers N] [--seed S] "
+               "[options]\n"
+               "options: --no-baseline, --baseline-iterations N, --baseline-seconds S\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return Usage();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(1);  // the baseline's random numbers: the same run, the same figures
+  const std::string mode = argv[1];
+  BaselineOptions baseline;
+  ClutterOptions clutter;
+  bool with_baseline = true;
+  std::string workflow;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--no-baseline") {
+      with_baseline = false;
+    } else if (a == "--baseline-iterations" && has_value) {
+      baseline.max_iterations = std::atoi(argv[++i]);
+    } else if (a == "--baseline-seconds" && has_value) {
+      baseline.max_seconds = std::atof(argv[++i]);
+    } else if (a == "--obstacles" && has_value) {
+      clutter.obstacles = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--transfers" && has_value) {
+      clutter.transfers = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--seed" && has_value) {
+      clutter.seed = static_cast<unsigned>(std::atoi(argv[++i]));
+    } else if (mode == "project" && workflow.empty() && a[0] != '-') {
+      workflow = a;
+    } else {
+      return Usage();
+    }
+  }
+  if (mode == "project" && !workflow.empty()) return RunProject(workflow, baseline, with_baseline);
+  if (mode == "clutter") return RunClutter(clutter, baseline, with_baseline);
+  return Usage();
+}
