@@ -191,9 +191,37 @@ Json Baseline(const TransferProblem& problem, const PlannerOptions& planner,
   return out;
 }
 
+// What the checker costs to set up (CellChecker's constructor: the meshes from the cache) and
+// what one check costs, in its two queries, at poses along the straight line (after
+// one warm-up call, so the meshes' trees are built): Valid (the state test, a distance capped
+// at the margin) and Clearance (the conservative-advancement query of MoveFree, with
+// planner.cpp's look-ahead of 30 mm).
+Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
+  const auto setup_clock = std::chrono::steady_clock::now();
+  CellChecker checker(problem, planner.margin);
+  const double setup = Since(setup_clock);
+  checker.Valid(problem.start);
+  checker.Clearance(problem.start, planner.margin + 0.03);
+  constexpr int kPoses = 11;
+  double valid = 0, clearance = 0;
+  for (int i = 0; i < kPoses; ++i) {
+    const double t = static_cast<double>(i) / (kPoses - 1);
+    const Pose at{problem.start.position + t * (problem.goal.position - problem.start.position),
+                  problem.start.rotation.slerp(t, problem.goal.rotation)};
+    auto clock = std::chrono::steady_clock::now();
+    checker.Valid(at);
+    valid += Since(clock);
+    clock = std::chrono::steady_clock::now();
+    checker.Clearance(at, planner.margin + 0.03);
+    clearance += Since(clock);
+  }
+  return Json{{"setup_s", setup}, {"valid_s", valid / kPoses}, {"clearance_s", clearance / kPoses}};
+}
+
 Json Tcc(const TransferProblem& problem, const PlannerOptions& planner) {
   TransferPath path = tcc::motion::PlanTransfer(problem, planner);
   Json out;
+  out["check_cost"] = CheckCost(problem, planner);
   out["status"] = StatusName(path.status);
   out["straight"] = path.straight;
   out["seconds"] = path.seconds;

@@ -82,8 +82,9 @@ def bench_project(exe, workflow, extra, cwd=ROOT):
 
 def ikea_upside_down(root, data):
     """Builds real_assemblies_test.py's ikea_upside_down project in root (meshes copied there)
-    without running its checks: the test's commands are stubbed, the workflow it writes for
-    its first order (leg1 to leg4) is kept. Returns the workflow path, or None without data."""
+    without running its checks: the test's commands are stubbed and the workflows it writes,
+    one per order of the four legs (24), are kept as workflow_1.yaml ... workflow_24.yaml.
+    Returns their paths (none without the data)."""
     sys.path.insert(0, os.path.join(ROOT, "tests", "scripts"))
     import real_assemblies_test as rat
 
@@ -98,13 +99,12 @@ def ikea_upside_down(root, data):
     rat.run = lambda *a, **k: subprocess.CompletedProcess(a, 1, "", "")
     with contextlib.redirect_stdout(io.StringIO()):
         rat.ikea_upside_down(root, data)
-    ordered = [t for t in texts if "workflow:" in t and "cage" not in t]
-    if not ordered:
-        return None
-    path = os.path.join(root, "ikea_upside_down", "workflow.yaml")
-    with open(path, "w") as f:
-        f.write(ordered[0])
-    return path
+    paths = []
+    for i, text in enumerate(t for t in texts if "workflow:" in t and "cage" not in t):
+        paths.append(os.path.join(root, "ikea_upside_down", f"workflow_{i + 1}.yaml"))
+        with open(paths[-1], "w") as f:
+            f.write(text)
+    return paths
 
 
 def box_stl(path, size):
@@ -181,9 +181,15 @@ def main():
             results.append((example, bench_project(exe, wf, extra)))
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(args.data, "assemblies")
-        ikea = ikea_upside_down(tmp, data) if os.path.isdir(data) else None
+        ikea = ikea_upside_down(tmp, data) if os.path.isdir(data) else []
         if ikea:
-            results.append(("ikea_upside_down", bench_project(exe, ikea, extra)))
+            merged = {"errors": 0, "problems_rebuilt": 0, "transfers": []}
+            for i, wf in enumerate(ikea):
+                out = bench_project(exe, wf, extra)
+                merged["errors"] += out["errors"]
+                merged["problems_rebuilt"] += out["problems_rebuilt"]
+                merged["transfers"] += [dict(t, task=f"order{i + 1}/{t['task']}") for t in out["transfers"]]
+            results.append((f"ikea_upside_down ({len(ikea)} orders)", merged))
         else:
             print(f"ikea_upside_down: skipped (no {data})")
         blocks = twenty_blocks(tmp, order=False)
@@ -208,6 +214,7 @@ def main():
 
     rows = []
     every = []
+    blocks_note = ""
     for name, out in results:
         if out["errors"]:
             print(f"{name}: {out['errors']} error(s) while checking")
@@ -217,7 +224,11 @@ def main():
             print(f"{name}: the rebuilt problems differ from the pipeline's ({out['problems_rebuilt']} rebuilt, "
                   f"{len(planned(out['transfers']))} planned; different: {mismatched[:5]}): its baseline is not comparable")
         rows.append(summary_row(name, out["transfers"]))
-        if name not in ("ikea_upside_down", "twenty_blocks"):
+        if name.startswith("twenty_blocks"):
+            plan_s = sum(t["seconds"] for t in planned(out["transfers"]))
+            blocks_note = (f"twenty_blocks: CheckProject {out['check_seconds'] * 1000:.0f} ms in the bench, of "
+                           f"which planning its {len(planned(out['transfers']))} transfers {plan_s * 1000:.0f} ms")
+        elif not name.startswith("ikea"):
             every += [dict(t, task=f"{name}:{t['task']}") for t in out["transfers"]]
     rows.append(summary_row("all examples", every))
     rows.append(summary_row(f"clutter ({clutter['obstacles']} obstacles)", clutter["transfers"]))
@@ -233,9 +244,13 @@ def main():
                     [dict(x, task=f"{name}:{x['task']}") for x in planned(out["transfers"])]),
                    key=lambda t: -t["seconds"])[:3]
     for t in worst:
+        cost = t.get("tcc_again", {}).get("check_cost")
+        where = (f"; the checker's setup {ms(cost['setup_s'])} ms, a Valid check {cost['valid_s'] * 1e6:.0f} us, "
+                 f"a Clearance check {cost['clearance_s'] * 1e6:.0f} us" if cost else "")
         print(f"  slow: {t['task']} ({t['state']}, {t['part'] or 'empty gripper'}): {ms(t['seconds'])} ms, "
               f"{t['checks']} checks, {'straight' if t['straight'] else t['status']}, "
-              f"{t['waypoints']} poses, length {t['length'] * 1000:.0f} mm / straight {t['straight_length'] * 1000:.0f} mm")
+              f"{t['waypoints']} poses, length {t['length'] * 1000:.0f} mm / straight {t['straight_length'] * 1000:.0f} mm"
+              f"{where}")
     ct = clutter["transfers"]
     found = [t for t in ct if t["status"] == "found"]
     print(f"clutter: tcc found {len(found)}/{len(ct)} "
@@ -246,7 +261,13 @@ def main():
         bs = [t["baseline"] for t in ct]
         print(f"clutter: OMPL solved {sum(b['solved'] for b in bs)}/{len(bs)}; checks median "
               f"{statistics.median(b['checks'] for b in bs):.0f}, worst {max(b['checks'] for b in bs)}")
+    cc = [t["check_cost"] for t in ct]
+    print(f"clutter: tcc's checker per transfer: setup median {ms(statistics.median(c['setup_s'] for c in cc))} ms; "
+          f"a Valid check median {statistics.median(c['valid_s'] for c in cc) * 1e6:.0f} us, a Clearance check "
+          f"median {statistics.median(c['clearance_s'] for c in cc) * 1e6:.0f} us, worst "
+          f"{max(c['clearance_s'] for c in cc) * 1e6:.0f} us")
     print()
+    print(blocks_note)
     print(f"tcc compile on a 20-task project (whole process, median of {args.runs} runs after a warm-up; goal < 2 s)")
     print(table(compile_rows, ["", "median ms", "min ms", "peak RSS MiB", "tcc check", "under 2 s"]))
     return 0 if ok else 1
