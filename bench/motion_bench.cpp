@@ -191,23 +191,29 @@ Json Baseline(const TransferProblem& problem, const PlannerOptions& planner,
   return out;
 }
 
-// What the checker costs to set up (CellChecker's constructor: the meshes from the cache) and
+// What the checker costs to set up (CellChecker's constructor: the meshes from the cache, and
+// how many of them it had to prepare anew) and
 // what one check costs, in its two queries, at poses along the straight line (after
 // one warm-up call, so the meshes' trees are built): Valid (the state test, a distance capped
 // at the margin) and Clearance (the conservative-advancement query of MoveFree, with
 // planner.cpp's look-ahead of 30 mm).
 Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
+  const size_t builds = tcc::collision::MeshCache::Shared().builds();
   const auto setup_clock = std::chrono::steady_clock::now();
   CellChecker checker(problem, planner.margin);
   const double setup = Since(setup_clock);
+  const size_t setup_builds = tcc::collision::MeshCache::Shared().builds() - builds;
   checker.Valid(problem.start);
   checker.Clearance(problem.start, planner.margin + 0.03);
   constexpr int kPoses = 11;
   double valid = 0, clearance = 0;
-  for (int i = 0; i < kPoses; ++i) {
+  auto along = [&problem](int i) {
     const double t = static_cast<double>(i) / (kPoses - 1);
-    const Pose at{problem.start.position + t * (problem.goal.position - problem.start.position),
-                  problem.start.rotation.slerp(t, problem.goal.rotation)};
+    return Pose{problem.start.position + t * (problem.goal.position - problem.start.position),
+                problem.start.rotation.slerp(t, problem.goal.rotation)};
+  };
+  for (int i = 0; i < kPoses; ++i) {
+    const Pose at = along(i);
     auto clock = std::chrono::steady_clock::now();
     checker.Valid(at);
     valid += Since(clock);
@@ -215,7 +221,30 @@ Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
     checker.Clearance(at, planner.margin + 0.03);
     clearance += Since(clock);
   }
-  return Json{{"setup_s", setup}, {"valid_s", valid / kPoses}, {"clearance_s", clearance / kPoses}};
+  Json out{{"setup_s", setup},
+           {"setup_mesh_builds", setup_builds},
+           {"valid_s", valid / kPoses},
+           {"clearance_s", clearance / kPoses}};
+  // Where a slow Clearance spends its time: the obstacle that costs most alone, at the same
+  // poses.
+  if (clearance / kPoses > 0.001) {
+    double worst = -1;
+    for (const tcc::motion::Obstacle& o : problem.obstacles) {
+      TransferProblem alone = problem;
+      alone.obstacles = {o};
+      CellChecker one(alone, planner.margin);
+      one.Clearance(problem.start, planner.margin + 0.03);
+      const auto clock = std::chrono::steady_clock::now();
+      for (int i = 0; i < kPoses; ++i) one.Clearance(along(i), planner.margin + 0.03);
+      const double s = Since(clock) / kPoses;
+      if (s > worst) {
+        worst = s;
+        out["slowest_obstacle"] = o.name;
+        out["slowest_obstacle_clearance_s"] = s;
+      }
+    }
+  }
+  return out;
 }
 
 Json Tcc(const TransferProblem& problem, const PlannerOptions& planner) {
@@ -386,14 +415,43 @@ class ProblemWalker {
   Pose grip_;
 };
 
-int RunProject(const std::string& workflow, const BaselineOptions& baseline, bool with_baseline) {
+// \p repeats checks of the project: each transfer's time is the median of its times (the
+// planner is deterministic: the same transfers, the same checks, every time).
+int RunProject(const std::string& workflow, int repeats, const BaselineOptions& baseline,
+               bool with_baseline) {
   tcc::SourceManager sources;
   tcc::DiagnosticEngine diags;
   tcc::pipeline::CheckOptions options;
-  const auto clock = std::chrono::steady_clock::now();
+  std::vector<double> check_times;
+  std::vector<std::vector<double>> transfer_times;
+  auto record = [&](const tcc::pipeline::CheckedProject& checked, double seconds) {
+    check_times.push_back(seconds);
+    transfer_times.resize(checked.transfers.size());
+    for (size_t i = 0; i < checked.transfers.size(); ++i)
+      transfer_times[i].push_back(checked.transfers[i].path.seconds);
+  };
+  const size_t builds = tcc::collision::MeshCache::Shared().builds();
+  auto clock = std::chrono::steady_clock::now();
   tcc::pipeline::CheckedProject c = tcc::pipeline::CheckProject(workflow, options, sources, diags);
-  const double check_s = Since(clock);
+  record(c, Since(clock));
+  const size_t check_builds = tcc::collision::MeshCache::Shared().builds() - builds;
+  for (int r = 1; r < repeats; ++r) {
+    tcc::SourceManager run_sources;
+    tcc::DiagnosticEngine run_diags;
+    clock = std::chrono::steady_clock::now();
+    tcc::pipeline::CheckedProject again =
+        tcc::pipeline::CheckProject(workflow, options, run_sources, run_diags);
+    record(again, Since(clock));
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  const double check_s = median(check_times);
   Json out;
+  out["repeats"] = repeats;
+  out["mesh_builds"] = check_builds;  // meshes prepared for collision queries while checking
+  out["meshes"] = c.project() ? c.project()->meshes.size() : 0;
   out["workflow"] = workflow;
   out["check_seconds"] = check_s;
   out["errors"] = c.errors;
@@ -410,7 +468,8 @@ int RunProject(const std::string& workflow, const BaselineOptions& baseline, boo
     problems = std::move(walker.problems);
   }
   size_t next = 0;
-  for (const tcc::motion::Transfer& t : c.transfers) {
+  for (size_t i = 0; i < c.transfers.size(); ++i) {
+    const tcc::motion::Transfer& t = c.transfers[i];
     Json j;
     j["task"] = t.task;
     j["state"] = t.state;
@@ -420,7 +479,7 @@ int RunProject(const std::string& workflow, const BaselineOptions& baseline, boo
     if (t.planned) {
       j["status"] = StatusName(t.path.status);
       j["straight"] = t.path.straight;
-      j["seconds"] = t.path.seconds;
+      j["seconds"] = median(transfer_times[i]);
       j["checks"] = t.path.checks;
       j["length"] = t.path.length;
       j["straight_length"] = t.path.straight_length;
@@ -549,7 +608,7 @@ int RunClutter(const ClutterOptions& clutter, const BaselineOptions& baseline, b
 
 int Usage() {
   std::fprintf(stderr,
-               "usage: tcc_motion_bench project WORKFLOW [options]\n"
+               "usage: tcc_motion_bench project WORKFLOW [--repeat N] [options]\n"
                "       tcc_motion_bench clutter [--obstacles N] [--transfers N] [--seed S] "
                "[options]\n"
                "options: --no-baseline, --baseline-iterations N, --baseline-seconds S\n");
@@ -566,6 +625,7 @@ int main(int argc, char** argv) {
   BaselineOptions baseline;
   ClutterOptions clutter;
   bool with_baseline = true;
+  int repeats = 1;
   std::string workflow;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -576,6 +636,8 @@ int main(int argc, char** argv) {
       baseline.max_iterations = std::atoi(argv[++i]);
     } else if (a == "--baseline-seconds" && has_value) {
       baseline.max_seconds = std::atof(argv[++i]);
+    } else if (a == "--repeat" && has_value) {
+      repeats = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--obstacles" && has_value) {
       clutter.obstacles = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--transfers" && has_value) {
@@ -588,7 +650,8 @@ int main(int argc, char** argv) {
       return Usage();
     }
   }
-  if (mode == "project" && !workflow.empty()) return RunProject(workflow, baseline, with_baseline);
+  if (mode == "project" && !workflow.empty())
+    return RunProject(workflow, repeats, baseline, with_baseline);
   if (mode == "clutter") return RunClutter(clutter, baseline, with_baseline);
   return Usage();
 }

@@ -165,6 +165,8 @@ def main():
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
     ap.add_argument("--runs", type=int, default=3, help="runs of `tcc compile` on the 20-task project")
     ap.add_argument("--data", default=os.path.join(os.path.dirname(ROOT), "shared", "data"))
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="checks of each project: a transfer's time is the median of its times")
     ap.add_argument("--obstacles", type=int, default=60)
     ap.add_argument("--transfers", type=int, default=12, help="synthetic parts carried (each also a return)")
     ap.add_argument("--seed", type=int, default=1)
@@ -173,28 +175,31 @@ def main():
     exe = os.path.join(args.bin, "tcc_motion_bench")
     tcc = os.path.join(args.bin, "tcc")
     extra = ["--no-baseline"] if args.no_baseline else []
+    project_extra = extra + ["--repeat", str(args.repeat)]
     ok = True
     results = []  # (name, bench output)
     for example in sorted(os.listdir(os.path.join(ROOT, "examples"))):
         wf = os.path.join("examples", example, "workflow.yaml")
         if os.path.exists(os.path.join(ROOT, wf)):
-            results.append((example, bench_project(exe, wf, extra)))
+            results.append((example, bench_project(exe, wf, project_extra)))
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(args.data, "assemblies")
         ikea = ikea_upside_down(tmp, data) if os.path.isdir(data) else []
         if ikea:
             merged = {"errors": 0, "problems_rebuilt": 0, "transfers": []}
             for i, wf in enumerate(ikea):
-                out = bench_project(exe, wf, extra)
+                out = bench_project(exe, wf, project_extra)
                 merged["errors"] += out["errors"]
                 merged["problems_rebuilt"] += out["problems_rebuilt"]
                 merged["transfers"] += [dict(t, task=f"order{i + 1}/{t['task']}") for t in out["transfers"]]
             results.append((f"ikea_upside_down ({len(ikea)} orders)", merged))
+        elif os.path.isdir(os.path.join(data, "ikea_table_lack_0825")):
+            print("ikea_upside_down: skipped (tests/scripts/real_assemblies_test.py wrote no workflow with an order)")
         else:
-            print(f"ikea_upside_down: skipped (no {data})")
+            print(f"ikea_upside_down: skipped (no {os.path.join(data, 'ikea_table_lack_0825')})")
         blocks = twenty_blocks(tmp, order=False)
         blocks_ordered = twenty_blocks(tmp, order=True)
-        results.append(("twenty_blocks", bench_project(exe, blocks, extra)))
+        results.append(("twenty_blocks", bench_project(exe, blocks, project_extra)))
         compile_rows = []
         for name, wf in (("twenty_blocks (tcc plans the order)", blocks),
                          ("twenty_blocks_ordered (workflow gives it)", blocks_ordered)):
@@ -231,11 +236,15 @@ def main():
         elif not name.startswith("ikea"):
             every += [dict(t, task=f"{name}:{t['task']}") for t in out["transfers"]]
     rows.append(summary_row("all examples", every))
+    rebuilds = [f"{name} {out['mesh_builds']} for {out['meshes']} meshes and {len(planned(out['transfers']))} transfers"
+                for name, out in results if "mesh_builds" in out]
     rows.append(summary_row(f"clutter ({clutter['obstacles']} obstacles)", clutter["transfers"]))
-    print("transfer planning per transfer (tcc: as CheckProject planned it; OMPL: SimpleSetup + RRTConnect, "
-          "same problems, same iteration budget)")
+    print(f"transfer planning per transfer (tcc: as CheckProject planned it, median of {args.repeat} checks of "
+          "each project, one run in the clutter; OMPL: SimpleSetup + RRTConnect on the same problems with the same "
+          "iteration budget, one run)")
     print(table(rows, HEADERS))
 
+    print("meshes prepared for collision queries while checking (lib/collision MeshCache builds): " + "; ".join(rebuilds))
     ts = planned(every)
     median = statistics.median(t["seconds"] for t in ts) if ts else 0
     print(f"goal: median under 50 ms per transfer on the examples: {ms(median)} ms, "
@@ -247,6 +256,9 @@ def main():
         cost = t.get("tcc_again", {}).get("check_cost")
         where = (f"; the checker's setup {ms(cost['setup_s'])} ms, a Valid check {cost['valid_s'] * 1e6:.0f} us, "
                  f"a Clearance check {cost['clearance_s'] * 1e6:.0f} us" if cost else "")
+        if cost and "slowest_obstacle" in cost:
+            where += (f" ('{cost['slowest_obstacle']}' alone: {cost['slowest_obstacle_clearance_s'] * 1e6:.0f} us "
+                      f"a check)")
         print(f"  slow: {t['task']} ({t['state']}, {t['part'] or 'empty gripper'}): {ms(t['seconds'])} ms, "
               f"{t['checks']} checks, {'straight' if t['straight'] else t['status']}, "
               f"{t['waypoints']} poses, length {t['length'] * 1000:.0f} mm / straight {t['straight_length'] * 1000:.0f} mm"
