@@ -195,8 +195,7 @@ Json Baseline(const TransferProblem& problem, const PlannerOptions& planner,
 // how many of them it had to prepare anew) and
 // what one check costs, in its two queries, at poses along the straight line (after
 // one warm-up call, so the meshes' trees are built): Valid (the state test, a distance capped
-// at the margin) and Clearance (the conservative-advancement query of MoveFree, with
-// planner.cpp's look-ahead of 30 mm).
+// at the margin) and ClearanceBound (the box bound MoveFree steps by).
 Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
   const size_t builds = tcc::collision::MeshCache::Shared().builds();
   const auto setup_clock = std::chrono::steady_clock::now();
@@ -204,7 +203,7 @@ Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
   const double setup = Since(setup_clock);
   const size_t setup_builds = tcc::collision::MeshCache::Shared().builds() - builds;
   checker.Valid(problem.start);
-  checker.Clearance(problem.start, planner.margin + 0.03);
+  checker.ClearanceBound(problem.start, planner.margin + 0.1);
   constexpr int kPoses = 11;
   double valid = 0, clearance = 0;
   auto along = [&problem](int i) {
@@ -218,24 +217,24 @@ Json CheckCost(const TransferProblem& problem, const PlannerOptions& planner) {
     checker.Valid(at);
     valid += Since(clock);
     clock = std::chrono::steady_clock::now();
-    checker.Clearance(at, planner.margin + 0.03);
+    checker.ClearanceBound(at, planner.margin + 0.1);
     clearance += Since(clock);
   }
   Json out{{"setup_s", setup},
            {"setup_mesh_builds", setup_builds},
            {"valid_s", valid / kPoses},
            {"clearance_s", clearance / kPoses}};
-  // Where a slow Clearance spends its time: the obstacle that costs most alone, at the same
+  // Where a slow Valid spends its time: the obstacle that costs most alone, at the same
   // poses.
-  if (clearance / kPoses > 0.001) {
+  if (valid / kPoses > 0.001) {
     double worst = -1;
     for (const tcc::motion::Obstacle& o : problem.obstacles) {
       TransferProblem alone = problem;
       alone.obstacles = {o};
       CellChecker one(alone, planner.margin);
-      one.Clearance(problem.start, planner.margin + 0.03);
+      one.Valid(problem.start);
       const auto clock = std::chrono::steady_clock::now();
-      for (int i = 0; i < kPoses; ++i) one.Clearance(along(i), planner.margin + 0.03);
+      for (int i = 0; i < kPoses; ++i) one.Valid(along(i));
       const double s = Since(clock) / kPoses;
       if (s > worst) {
         worst = s;

@@ -473,7 +473,8 @@ class ProgramWriter {
       for (size_t i = 0; i < s.via.size(); ++i) {
         // Blend by less than half the shorter neighbouring segment, so blends do not overlap.
         double shortest = kTransferBlend / 0.4;
-        if (i > 0) shortest = std::min(shortest, (s.via[i].position - s.via[i - 1].position).norm());
+        if (i > 0)
+          shortest = std::min(shortest, (s.via[i].position - s.via[i - 1].position).norm());
         if (i + 1 < s.via.size())
           shortest = std::min(shortest, (s.via[i + 1].position - s.via[i].position).norm());
         else if (goal != s.config.end() && goal->second.constant)

@@ -81,10 +81,9 @@ inline constexpr const char* kDeriveKeys[] = {"table", "key", "column"};
 /// A state's `then:`/`else:`/exit written as a mapping rather than a state name.
 inline constexpr const char* kTransitionTargetKeys[] = {"to", "calls", "configure"};
 inline constexpr const char* kTransitionCallKeys[] = {"call", "args"};
-inline constexpr const char* kSkillStateKeys[] = {"kind",    "call",          "args",    "next",
-                                                  "exits",   "condition",     "then",    "else",
-                                                  "outcome", "model_actions", "display", "layout",
-                                                  "transfer"};
+inline constexpr const char* kSkillStateKeys[] = {
+    "kind", "call",    "args",          "next",    "exits",  "condition", "then",
+    "else", "outcome", "model_actions", "display", "layout", "transfer"};
 inline constexpr const char* kModelActionKeys[] = {"action", "model", "target"};
 inline constexpr const char* kSkillKeys[] = {"description", "display",     "keywords", "images",
                                              "files",       "initialize",  "params",   "models",

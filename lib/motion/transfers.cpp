@@ -120,9 +120,13 @@ class Walker {
       if (g > 0 && part >= 0 && held_ < 0) {
         held_ = part;
         grip_ = tcp_.Inverse() * poses_[part];
+        // Taken where the tool's pose is known only at run time: how it holds the part is
+        // not known, so the part is not part of the moving body.
+        grip_known_ = tcp_known_;
       } else if (g < 0 && held_ >= 0) {
         poses_[held_] = task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
-                                                                       : tcp_ * grip_;
+                        : grip_known_ && tcp_known_                    ? tcp_ * grip_
+                                                                       : project_.parts[held_].pose;
         held_ = -1;
       }
       state = exit->to;
@@ -199,7 +203,8 @@ class Walker {
     Diagnostic& d = diags_.Report(
         DiagCode::kTransferEndBlocked, inst.loc,
         "the move '" + s.name + "' of task '" + inst.path + "' ends with " +
-            (held_ >= 0 ? "the gripper or '" + project_.parts[held_].name + "'" : "the gripper") +
+            (held_ >= 0 && grip_known_ ? "the gripper or '" + project_.parts[held_].name + "'"
+                                       : "the gripper") +
             " " + Mm(table - bottom) + " below the table: the tool goes to " +
             PointMm(goal.position));
     d.notes.push_back({s.loc, "the state '" + s.name + "' is here"});
@@ -234,7 +239,7 @@ class Walker {
     const ToolVolumes& tool = DefaultToolVolumes();
     p.body.push_back({"the gripper", &tool.gripper, Pose{}});
     p.body.push_back({"the wrist", &tool.wrist, Pose{}});
-    if (held_ >= 0) {
+    if (held_ >= 0 && grip_known_) {
       const model::Part& part = project_.parts[held_];
       if (const model::Mesh* m = MeshOf(project_, part)) p.body.push_back({part.name, m, grip_});
     }
@@ -313,7 +318,8 @@ class Walker {
   bool reported_ = false;       // the tool's pose was reported as blocked
   bool task_reported_ = false;  // this task has a finding
   int held_ = -1;
-  Pose grip_;  // the held part in the tool frame
+  Pose grip_;               // the held part in the tool frame
+  bool grip_known_ = true;  // grip_ is known at compile time
   std::vector<Transfer> transfers_;
   Prepared prepared_ = Prepare(project_);
 };

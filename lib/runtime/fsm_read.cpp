@@ -40,9 +40,10 @@ void BundleReader::Fsm(const Node& n, runtime::Fsm* f, int depth) const {
 
 void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
   ObjReader o(r_, n,
-              {"name", "kind", "skill", "config", "monitors", "outcome", "dialog", "exit",
-               "preconditions", "postconditions", "fsm", "description", "model_actions", "command",
-               "args", "condition", "then", "else", "transfer", "via"});
+              {"name",      "kind",        "skill",         "config",        "monitors",
+               "outcome",   "dialog",      "exit",          "preconditions", "postconditions",
+               "fsm",       "description", "model_actions", "command",       "args",
+               "condition", "then",        "else",          "transfer",      "via"});
   if (!o.ok()) return;
   s->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &s->name);

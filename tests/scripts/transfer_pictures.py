@@ -55,9 +55,21 @@ def glb_lines(path):
     return out
 
 
+def moves_arm(bundle, task):
+    """Whether tcc plans the task's moves: not when a human does it or the other arm (a `hand`
+    other than 0, which holds its part where it is; spec/motion.md)."""
+    humans = {a["name"] for a in bundle.get("agents", []) if a.get("kind") == "human"}
+    if task.get("agent") in humans:
+        return False
+    for p in task.get("parameters", []):
+        if p.get("name") == "hand" and p.get("value") not in (None, 0):
+            return False
+    return True
+
+
 def transfer_states(bundle):
-    """(task, state, via positions, goal position or None) of every transfer state, nested
-    blocks included."""
+    """(task, state, via positions, goal position or None) of every transfer state the robot's
+    moving arm makes, nested blocks included."""
     out = []
 
     def walk(task, fsm):
@@ -71,7 +83,8 @@ def transfer_states(bundle):
                 walk(task, s["fsm"])
 
     for t in bundle["tasks"]:
-        walk(t["name"], t["fsm"])
+        if moves_arm(bundle, t):
+            walk(t["name"], t["fsm"])
     return out
 
 
