@@ -187,9 +187,15 @@ std::optional<Outcome> Executor::Observe() {
           .Text("kind", std::string(MonitorKindName(m.kind)))
           .Text("event", m.event);
       e.Number("monitor", static_cast<double>(k));
-      Emit(e);
       Outcome o;
       o.name = m.event;
+      if (m.kind == Monitor::Kind::kCollision) {
+        // What was hit: the part, or what the simulator knows of it.
+        const std::string& with = backend_.sensors().collision_with;
+        o.reason = "collision with " + (with.empty() ? std::string("the environment") : with);
+        e.Text("reason", o.reason);
+      }
+      Emit(e);
       if (i != inner) {
         o.name = kPreempted;
         o.preempt_level = static_cast<int>(i);

@@ -199,6 +199,7 @@ Outcome Executor::RunTask(const Task& task) {
 Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
   const State* state = fsm.FindState(fsm.initial);
   const Config* overrides = nullptr;
+  std::string why;  // why the last state that gave a reason ended as it did
   while (state) {
     Outcome o = RunState(*state, fsm, parent, overrides);
     overrides = nullptr;
@@ -227,7 +228,14 @@ Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
       }
       return o;
     }
-    if (state->kind == State::Kind::kFinal) return o;
+    if (state->kind == State::Kind::kFinal) {
+      // A failure says where it came from: "leg1/above_place ended on collision: collision
+      // with 'leg2'".
+      if (o.reason.empty() && o.name != "success") o.reason = why;
+      return o;
+    }
+    if (!o.reason.empty())
+      why = parent + "/" + state->name + " ended on " + o.name + ": " + o.reason;
     const Transition* t = fsm.FindTransition(state->name, o.name);
     if (!t) return o;
     Outcome failed;

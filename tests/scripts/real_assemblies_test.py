@@ -638,6 +638,20 @@ def ikea_upside_down(root, data):
         expect("ikea table upside down: scene.glb and the report draw the paths that go around the legs",
                drawn > 0, (detour_order, k.stderr[:1500]))
 
+    # The same orders with the transfers left straight (--no-transfers): some carry a leg
+    # through one already standing, and the run fails there, naming the leg it hit.
+    straight_hits = []
+    for order in itertools.permutations(legs):
+        write(list(order))
+        k = run(TCC, "compile", "--color=never", "--no-transfers", "-o", "out", "workflow.yaml", cwd=p.dir)
+        r, events = p.sim()
+        end = [e for e in events if e.get("ev") == "end"]
+        if r.returncode != 0 and end and "collision with leg" in end[-1].get("reason", ""):
+            straight_hits.append((order, end[-1]["reason"]))
+            break
+    expect("ikea table upside down: with straight transfers an order fails in simulation, naming the "
+           "leg the carried one hit", straight_hits, straight_hits)
+
     box_shell_stl(os.path.join(p.dir, "meshes", "cage.stl"),
                   ((-0.1, -0.1, 0.0), (0.1, 0.1, 0.75)), ((-0.09, -0.09, 0.01), (0.09, 0.09, 0.74)))
     write(legs, cage=True)
