@@ -217,6 +217,13 @@ class SkillChecker {
                nullptr;
       }
     }
+    if (n.transfer && (n.kind != SkillNode::Kind::kCall || n.call != "move_cartesian")) {
+      diags_.Report(DiagCode::kInvalidValue, n.loc,
+                    "state " + Quote(n.name) + " of " + what_ +
+                        " is marked 'transfer: true', but only a move_cartesian state can be a "
+                        "transfer (a move through free space, spec/motion.md)");
+      ok_ = false;
+    }
     if (n.kind != SkillNode::Kind::kCall) return;
     Callee c = FindCallee(project_, n.call);
     if (!c.atomic && !c.command) {

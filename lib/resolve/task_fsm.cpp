@@ -257,6 +257,7 @@ class TaskFsmBuilder {
     s.kind = bundle::State::Kind::kSkill;
     s.skill = atomic->name;
     s.transfer = n.transfer;
+    if (atomic->name != "move_cartesian") s.transfer = false;  // reported by CheckNode
     Scope config_symbols;
     for (const model::ParamDecl& p : atomic->params) {
       const model::Argument* given = nullptr;

@@ -39,7 +39,7 @@ skills:
       pregrasp:
         call: move_cartesian
         transfer: true
-        args: {goal: "along_z(grasp, approach) * tool", speed: speed}
+        args: {goal: "pose(xyz(grasp) + up * approach, rpy(grasp)) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:
         call: move_cartesian
@@ -105,7 +105,7 @@ skills:
       pregrasp:
         call: move_cartesian
         transfer: true
-        args: {goal: "along_z(grasp, approach) * tool", speed: speed}
+        args: {goal: "pose(xyz(grasp) + up * approach, rpy(grasp)) * tool", speed: speed}
         exits: {reached: grasp, collision: failed, timeout: failed}
       grasp:
         call: move_cartesian
