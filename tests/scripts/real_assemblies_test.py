@@ -597,7 +597,10 @@ def ikea_upside_down(root, data):
     count = sequence_count(p)
     expect("ikea table upside down: all 24 orders are feasible with their transfers", count == 24, count)
     planned, worst, collisions, failed, detour_order = 0, 0.0, [], [], None
-    for order in itertools.permutations(legs):
+    orders = list(itertools.permutations(legs))
+    if os.environ.get("TCC_SANITIZED"):
+        orders = orders[::4]  # under the sanitizers, 6 of them: `make test` runs all 24
+    for order in orders:
         write(list(order))
         k = p.compile()
         if k.returncode != 0:
@@ -620,7 +623,7 @@ def ikea_upside_down(root, data):
             failed.append((order, "run", (r.stdout[-800:], errors)))
         elif errors:
             worst = max(worst, max(errors.values()))
-    print(f"     ikea table upside down: {planned} planned transfers with via poses over 24 orders; "
+    print(f"     ikea table upside down: {planned} planned transfers with via poses over {len(orders)} orders; "
           f"worst leg {worst * 1000:.3f} mm from its place")
     expect("ikea table upside down: every order compiles and runs to success, every leg on the top",
            not failed, failed[:2])
