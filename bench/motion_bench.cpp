@@ -2,10 +2,9 @@
 // the same problems (the baseline). Two modes, each printing one JSON document on stdout:
 //
 //   tcc_motion_bench project WORKFLOW   CheckProject on the workflow: every transfer as the
-//       pipeline planned it (its time, checks, lengths), then each transfer's problem rebuilt
-//       here (the cell as it is at that step, as lib/motion/transfers.cpp walks it), planned
-//       again with PlanTransfer (which must count the same checks: the same problem) and with
-//       the baseline.
+//       pipeline planned it (its time, checks, lengths), then each transfer's problem (the
+//       cell as it was at that step, motion::Transfer::problem) planned again with PlanTransfer
+//       (which must count the same checks: it is deterministic) and with the baseline.
 //   tcc_motion_bench clutter            a synthetic cell: fixed boxes and pillars of varied
 //       sizes on the table between the carried parts' starts and their targets; transfers
 //       carrying a part across and going back empty, each planned with PlanTransfer and with
@@ -263,157 +262,6 @@ Json Tcc(const TransferProblem& problem, const PlannerOptions& planner) {
   return out;
 }
 
-// ---- the transfer problems of a checked project --------------------------------------------
-// A copy of lib/motion/transfers.cpp's walk (which keeps its problems to itself), without the
-// diagnostics: the same problem must make PlanTransfer count the same checks as in the
-// pipeline, which the output records per transfer.
-
-namespace bundle = tcc::bundle;
-namespace model = tcc::model;
-
-const bundle::Transition* NominalExit(const bundle::Fsm& fsm, const std::string& from) {
-  for (const bundle::Transition& t : fsm.transitions) {
-    if (t.from != from || t.on == bundle::kAborted || t.on == bundle::kPreempted) continue;
-    const bundle::State* to = fsm.FindState(t.to);
-    if (!to) continue;
-    if (to->kind == bundle::State::Kind::kFinal && to->outcome != "success") continue;
-    return &t;
-  }
-  return nullptr;
-}
-
-int GripperAction(const bundle::Transition& t) {
-  int action = 0;
-  for (const bundle::Call& c : t.calls) {
-    auto a = c.args.find("action");
-    if (c.call != "gripper" || a == c.args.end()) continue;
-    action = a->second.text == "close" ? 1 : a->second.text == "open" ? -1 : action;
-  }
-  return action;
-}
-
-bool IsAssemblyTask(const model::Task& task) {
-  using T = model::TaskType;
-  return task.type == T::kInsert || task.type == T::kPlace || task.type == T::kScrew ||
-         task.type == T::kPress;
-}
-
-std::set<std::string> ByHuman(const model::Project& project, const model::ResolvedProgram& program,
-                              const std::optional<model::Schedule>& schedule) {
-  auto human = [&](const std::string& agent) {
-    for (const model::Agent& a : project.cell.agents) {
-      if (a.name == agent) return a.kind == model::Agent::Kind::kHuman;
-    }
-    return false;
-  };
-  std::set<std::string> out;
-  for (const model::TaskInstance& i : program.instances) {
-    if (i.task.empty()) continue;
-    std::string agent = project.tasks[project.FindTask(i.task)].agent;
-    if (schedule) {
-      for (const model::ScheduledTask& t : schedule->tasks) {
-        if (t.name == i.task) agent = t.agent;
-      }
-    }
-    if (human(agent)) out.insert(i.path);
-  }
-  return out;
-}
-
-class ProblemWalker {
- public:
-  ProblemWalker(const model::Project& project, std::set<std::string> by_human)
-      : project_(project), by_human_(std::move(by_human)), tcp_(bundle::Robot{}.home) {
-    for (const model::Part& p : project.parts) poses_.push_back(p.start ? *p.start : p.pose);
-  }
-
-  // The problems of the transfers that are planned, in the order they run.
-  std::vector<TransferProblem> problems;
-
-  void Instance(const model::TaskInstance& inst) {
-    const model::Task* task =
-        inst.task.empty() ? nullptr : &project_.tasks[project_.FindTask(inst.task)];
-    int part = task && task->moving.valid() ? task->moving.part_index : -1;
-    if (by_human_.count(inst.path) || !inst.fsm) {
-      if (part >= 0 && task && IsAssemblyTask(*task)) poses_[part] = project_.parts[part].pose;
-      return;
-    }
-    const bundle::Fsm& fsm = *inst.fsm;
-    std::string state = fsm.initial;
-    for (size_t n = 0; n <= fsm.states.size() && !state.empty(); ++n) {
-      const bundle::State* s = fsm.FindState(state);
-      if (!s || s->kind == bundle::State::Kind::kFinal) break;
-      if (s->kind == bundle::State::Kind::kSkill) Activity(*s);
-      const bundle::Transition* exit = NominalExit(fsm, s->name);
-      if (!exit) break;
-      int g = GripperAction(*exit);
-      if (g > 0 && part >= 0 && held_ < 0) {
-        held_ = part;
-        grip_ = tcp_.Inverse() * poses_[part];
-      } else if (g < 0 && held_ >= 0) {
-        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
-                                                                       : tcp_ * grip_;
-        held_ = -1;
-      }
-      state = exit->to;
-    }
-    if (part >= 0 && task && IsAssemblyTask(*task)) {
-      poses_[part] = project_.parts[part].pose;
-      if (held_ == part) held_ = -1;
-    }
-  }
-
- private:
-  std::optional<Pose> Goal(const bundle::State& s) const {
-    auto it = s.config.find("goal");
-    if (it == s.config.end() || !it->second.constant ||
-        it->second.constant->type.kind != model::ValueKind::kPose)
-      return std::nullopt;
-    return it->second.constant->pose;
-  }
-
-  void Activity(const bundle::State& s) {
-    if (s.skill != "move_cartesian" && s.skill != "guarded_cartesian") return;
-    std::optional<Pose> goal = Goal(s);
-    if (s.transfer && s.skill == "move_cartesian" && goal && tcp_known_)
-      problems.push_back(Problem(*goal));
-    tcp_known_ = goal.has_value();
-    if (goal) tcp_ = *goal;
-  }
-
-  TransferProblem Problem(const Pose& goal) const {
-    TransferProblem p;
-    p.start = tcp_;
-    p.goal = goal;
-    p.table_height = project_.cell.table_height;
-    const tcc::motion::ToolVolumes& tool = tcc::motion::DefaultToolVolumes();
-    p.body.push_back({"the gripper", &tool.gripper, Pose{}});
-    p.body.push_back({"the wrist", &tool.wrist, Pose{}});
-    auto mesh_of = [&](const model::Part& part) -> const model::Mesh* {
-      if (!part.mesh || part.mesh->mesh_index < 0) return nullptr;
-      return &project_.meshes[part.mesh->mesh_index];
-    };
-    if (held_ >= 0) {
-      const model::Part& part = project_.parts[held_];
-      if (const model::Mesh* m = mesh_of(part)) p.body.push_back({part.name, m, grip_});
-    }
-    for (size_t i = 0; i < project_.parts.size(); ++i) {
-      if (static_cast<int>(i) == held_) continue;
-      const model::Part& part = project_.parts[i];
-      if (const model::Mesh* m = mesh_of(part)) p.obstacles.push_back({part.name, m, poses_[i]});
-    }
-    return p;
-  }
-
-  const model::Project& project_;
-  std::set<std::string> by_human_;
-  std::vector<Pose> poses_;
-  Pose tcp_;
-  bool tcp_known_ = true;
-  int held_ = -1;
-  Pose grip_;
-};
-
 // \p repeats checks of the project: each transfer's time is the median of its times (the
 // planner is deterministic: the same transfers, the same checks, every time).
 int RunProject(const std::string& workflow, int repeats, const BaselineOptions& baseline,
@@ -456,17 +304,6 @@ int RunProject(const std::string& workflow, int repeats, const BaselineOptions& 
   out["errors"] = c.errors;
   out["tasks"] = c.order.size();
   Json transfers = Json::array();
-  std::vector<TransferProblem> problems;
-  if (c.project() && c.program) {
-    ProblemWalker walker(*c.project(), ByHuman(*c.project(), *c.program, c.schedule));
-    for (const std::string& path : c.order) {
-      for (const model::TaskInstance& inst : c.program->instances) {
-        if (inst.path == path) walker.Instance(inst);
-      }
-    }
-    problems = std::move(walker.problems);
-  }
-  size_t next = 0;
   for (size_t i = 0; i < c.transfers.size(); ++i) {
     const tcc::motion::Transfer& t = c.transfers[i];
     Json j;
@@ -483,8 +320,9 @@ int RunProject(const std::string& workflow, int repeats, const BaselineOptions& 
       j["length"] = t.path.length;
       j["straight_length"] = t.path.straight_length;
       j["waypoints"] = t.path.poses.size();
-      if (next < problems.size()) {
-        const TransferProblem& p = problems[next++];
+      {
+        // The problem the pipeline planned, planned again on its own.
+        const TransferProblem& p = t.problem;
         Json again = Tcc(p, options.planner);
         again["same_problem"] = again["checks"] == j["checks"];
         j["tcc_again"] = again;
@@ -494,7 +332,6 @@ int RunProject(const std::string& workflow, int repeats, const BaselineOptions& 
     transfers.push_back(j);
   }
   out["transfers"] = transfers;
-  out["problems_rebuilt"] = problems.size();
   std::cout << out.dump() << "\n";
   return 0;
 }

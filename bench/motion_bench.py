@@ -186,11 +186,10 @@ def main():
         data = os.path.join(args.data, "assemblies")
         ikea = ikea_upside_down(tmp, data) if os.path.isdir(data) else []
         if ikea:
-            merged = {"errors": 0, "problems_rebuilt": 0, "transfers": []}
+            merged = {"errors": 0, "transfers": []}
             for i, wf in enumerate(ikea):
                 out = bench_project(exe, wf, project_extra)
                 merged["errors"] += out["errors"]
-                merged["problems_rebuilt"] += out["problems_rebuilt"]
                 merged["transfers"] += [dict(t, task=f"order{i + 1}/{t['task']}") for t in out["transfers"]]
             results.append((f"ikea_upside_down ({len(ikea)} orders)", merged))
         elif os.path.isdir(os.path.join(data, "ikea_table_lack_0825")):
@@ -225,9 +224,9 @@ def main():
             print(f"{name}: {out['errors']} error(s) while checking")
             ok = False
         mismatched = [t["task"] for t in planned(out["transfers"]) if "tcc_again" in t and not t["tcc_again"]["same_problem"]]
-        if mismatched or out["problems_rebuilt"] != len(planned(out["transfers"])):
-            print(f"{name}: the rebuilt problems differ from the pipeline's ({out['problems_rebuilt']} rebuilt, "
-                  f"{len(planned(out['transfers']))} planned; different: {mismatched[:5]}): its baseline is not comparable")
+        if mismatched:
+            print(f"{name}: planned again on its own, a problem counts other checks than in the pipeline "
+                  f"({mismatched[:5]}): the planner is not deterministic there")
         rows.append(summary_row(name, out["transfers"]))
         if name.startswith("twenty_blocks"):
             plan_s = sum(t["seconds"] for t in planned(out["transfers"]))

@@ -175,7 +175,8 @@ class Walker {
             .notes.push_back({s.loc, "the state '" + s.name + "' is a transfer here"});
       } else {
         t.planned = true;
-        t.path = PlanTransfer(Problem(*goal), options_.planner);
+        t.problem = Problem(*goal);
+        t.path = PlanTransfer(t.problem, options_.planner);
         Report(inst, s, t, steps);
         if (t.path.status == TransferPath::Status::kFound && t.path.poses.size() > 2)
           s.via.assign(t.path.poses.begin() + 1, t.path.poses.end() - 1);

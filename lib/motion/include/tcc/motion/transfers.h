@@ -35,6 +35,9 @@ struct Transfer {
   std::string part;      // the part carried, empty for an empty gripper
   int step = 0;          // the task's place in the order, from 1
   bool planned = false;  // false: an end is known only at run time (TCC1072)
+  /// What was planned (planned transfers): the body, the cell at that step, the ends. Its
+  /// meshes are the project's and DefaultToolVolumes().
+  TransferProblem problem;
   TransferPath path;
 };
 
