@@ -82,7 +82,8 @@ def compressor():
 
 
 def peg_in_hole():
-    """One peg, one plate: a 12 mm blind hole, a 11.96 mm peg (0.04 mm clearance)."""
+    """One peg, one plate: a 12 mm blind hole, a 11.96 mm peg (0.04 mm clearance); a clamp of
+    the fixture between the peg's start and the hole."""
     files = {}
     plate = Part("plate")
     plate.cylinder("hole", (0, 0, 5 * MM), (0, 0, -1), 6.0 * MM, (-15 * MM, 0.0), -15 * MM)
@@ -101,6 +102,9 @@ def peg_in_hole():
     files["parts/peg.json"] = peg.to_json()
     files["meshes/peg/full.stl"] = meshes.stepped_cylinder([(11.96, 40.0)]).stl_bytes("tcc examples/generate.py peg mm")
     files["meshes/peg/placements.csv"] = peg.placement_csv()
+    # A clamp of the fixture stands between where the peg waits and the hole: carried straight
+    # across, the peg would hit it, so tcc plans the transfer over it (spec/motion.md).
+    files["meshes/clamp.stl"] = meshes.box(30.0, 60.0, 180.0).stl_bytes("tcc examples/generate.py clamp mm")
     return files
 
 

@@ -1,6 +1,7 @@
 # yaml-language-server: $schema=../../spec/schema/workflow.schema.json
 #
-# The smallest assembly: one peg into a blind hole in a plate, 0.04 mm diametral clearance.
+# The smallest assembly: one peg into a blind hole in a plate, 0.04 mm diametral clearance, and
+# a clamp of the fixture in the way of a straight transfer.
 tcc: 1
 name: peg_in_hole
 description: One peg into one plate
@@ -14,6 +15,11 @@ parts:
     cad: parts/peg.json
     mesh: meshes/peg/full.stl
     start: {position: [150 mm, 0 mm, 0 mm]}
+  # A clamp of the fixture between the peg's start and the hole: the transfer goes over it.
+  clamp:
+    mesh: meshes/clamp.stl
+    fixed: true
+    pose: {position: [80 mm, 0 mm, 0 mm]}
 
 tasks:
   insert_peg:

@@ -190,6 +190,25 @@ std::vector<std::string> StraightHits(const TransferProblem& p, CellChecker& che
   return hits;
 }
 
+// The sampler turns the body about the up axis at random, and the simplifier keeps what it
+// does not need to change: where the path stays free, each via pose takes the orientation
+// that turns evenly from the start's to the goal's along the path instead.
+void SteadyTurn(std::vector<Pose>& poses, CellChecker& checker, double margin) {
+  std::vector<double> along(poses.size(), 0);
+  for (size_t i = 1; i < poses.size(); ++i)
+    along[i] = along[i - 1] + (poses[i].position - poses[i - 1].position).norm();
+  const double total = along.back();
+  if (total <= 0) return;
+  double t_valid = 0;
+  for (size_t i = 1; i + 1 < poses.size(); ++i) {
+    Pose even = poses[i];
+    even.rotation = poses.front().rotation.slerp(along[i] / total, poses.back().rotation);
+    if (MoveFree(poses[i - 1], even, checker, margin, &t_valid) &&
+        MoveFree(even, poses[i + 1], checker, margin, &t_valid))
+      poses[i] = even;
+  }
+}
+
 }  // namespace
 
 TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& options) {
@@ -275,6 +294,7 @@ TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& 
   // The path ends exactly where the problem says (OMPL copies states; keep the given values).
   out.poses.front() = problem.start;
   out.poses.back() = problem.goal;
+  SteadyTurn(out.poses, checker, options.margin);
   return finish();
 }
 
