@@ -100,7 +100,9 @@ def ikea_upside_down(root, data):
     with contextlib.redirect_stdout(io.StringIO()):
         rat.ikea_upside_down(root, data)
     paths = []
-    for i, text in enumerate(t for t in texts if "workflow:" in t and "cage" not in t):
+    # The test writes some orders more than once (the pictures, the straight-line runs).
+    unique = list(dict.fromkeys(t for t in texts if "workflow:" in t and "cage" not in t))
+    for i, text in enumerate(unique):
         paths.append(os.path.join(root, "ikea_upside_down", f"workflow_{i + 1}.yaml"))
         with open(paths[-1], "w") as f:
             f.write(text)
