@@ -133,8 +133,8 @@ void RegisterPlan(CLI::App& app, Commands& commands) {
     for (CLI::Option* b : modes)
       if (a != b) a->excludes(b);
   cmd->add_flag("--no-transfers", *no_transfers,
-                "do not plan transfers: --sequences count and the order count every order the "
-                "precedence graph allows (faster)");
+                "do not plan transfers: --sequences count counts, and --sequence chooses from, "
+                "every order the precedence graph allows (faster)");
   cmd->add_option("--format", *format,
                   "output format: text (default), json (NetworkX node-link for graphs), dot "
                   "(graphs) or svg (a Gantt chart of --schedule)")
