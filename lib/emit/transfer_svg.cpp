@@ -129,6 +129,7 @@ std::string TransfersSvg(const model::Project& project,
     // The start footprints first, then the assembled ones; larger before smaller, so that a
     // part standing on another shows.
     std::vector<const Footprint*> order;
+    order.reserve(prints.size());
     for (const Footprint& f : prints) order.push_back(&f);
     auto area = [&](const Footprint* f) {
       return (f->hi.x() - f->lo.x()) * (f->hi[axis] - f->lo[axis]);

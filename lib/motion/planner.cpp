@@ -87,8 +87,8 @@ bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin,
 // at its ends (a robot does not turn a part over to carry it).
 class TransferSampler : public ob::StateSampler {
  public:
-  TransferSampler(const ob::StateSpace* space, unsigned seed, Eigen::Quaterniond from,
-                  Eigen::Quaterniond to)
+  TransferSampler(const ob::StateSpace* space, unsigned seed, const Eigen::Quaterniond& from,
+                  const Eigen::Quaterniond& to)
       : ob::StateSampler(space), from_(from), to_(to) {
     rng_.setLocalSeed(seed);
   }

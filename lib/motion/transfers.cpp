@@ -510,6 +510,7 @@ std::vector<int> FeasibleOrder(const model::PrecedenceGraph& precedence,
   };
   if (!extend(0, n)) return {};
   std::vector<int> out;
+  out.reserve(order.size());
   for (size_t j : order) out.push_back(dag->task[j]);
   return out;
 }

@@ -83,6 +83,7 @@ plan::PlanOptions WithFeasibleTransfers(const AssemblyAnalysis& a,
       motion::FeasibleOrder(a.precedence, feasibility, order, motion::kMaxOrderWalks);
   if (better.empty()) return options;
   std::vector<std::string> names;
+  names.reserve(better.size());
   for (int t : better) names.push_back(a.project->tasks[t].name);
   const model::Task& task = a.project->tasks[blocked];
   diags.Report(Severity::kNote, DiagCode::kTransferImpossible, task.loc,
