@@ -211,6 +211,18 @@ void SteadyTurn(std::vector<Pose>& poses, CellChecker& checker, double margin) {
 
 }  // namespace
 
+StraightMove CheckStraightMove(const TransferProblem& problem, const PlannerOptions& options,
+                               std::vector<std::string>* hits) {
+  CellChecker checker(problem, options.margin);
+  if (!checker.Valid(problem.start) || !checker.Valid(problem.goal))
+    return StraightMove::kNotChecked;
+  double free_to = 0;
+  if (MoveFree(problem.start, problem.goal, checker, options.margin, &free_to))
+    return StraightMove::kFree;
+  *hits = StraightHits(problem, checker, options.margin);
+  return StraightMove::kBlocked;
+}
+
 TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& options) {
   static std::once_flag quiet;
   std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });

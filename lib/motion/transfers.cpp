@@ -182,7 +182,10 @@ class Walker {
           s.via.assign(t.path.poses.begin() + 1, t.path.poses.end() - 1);
       }
     }
-    if (goal && !s.transfer) CheckAboveTable(inst, s, *goal);
+    if (goal && !s.transfer) {
+      CheckAboveTable(inst, s, *goal);
+      if (tcp_known_ && !reported_) CheckStraight(inst, s, *goal, step, steps);
+    }
     if (goal) {
       tcp_ = *goal;
       tcp_known_ = true;
@@ -218,6 +221,29 @@ class Walker {
     const double bottom = BodyBottom(Problem(tool).body, tool);
     if (bottom >= table - kTableTolerance) return "";
     return ", reaching " + Mm(table - bottom) + " below the table";
+  }
+
+  // A move between two clear poses that is not a transfer (from above the place down to
+  // the approach): the straight line must stay clear, as a transfer's would.
+  void CheckStraight(const model::TaskInstance& inst, const bundle::State& s, const Pose& goal,
+                     int step, int steps) {
+    std::vector<std::string> hits;
+    if (CheckStraightMove(Problem(goal), options_.planner, &hits) != StraightMove::kBlocked) return;
+    reported_ = true;
+    if (task_reported_) return;  // one finding per task: the first
+    task_reported_ = true;
+    std::vector<std::string> quoted;
+    for (const std::string& b : hits) quoted.push_back(b == "the table" ? b : "'" + b + "'");
+    std::string what = held_ >= 0 && grip_known_ ? "carrying '" + project_.parts[held_].name + "'"
+                                                 : "the empty gripper";
+    Diagnostic& d =
+        diags_.Report(DiagCode::kTransferEndBlocked, inst.loc,
+                      "the move '" + s.name + "' of task '" + inst.path + "' (step " +
+                          std::to_string(step) + " of " + std::to_string(steps) + ", " + what +
+                          ") runs into " + Join(quoted, ", ") + " on its straight way from " +
+                          PointMm(tcp_.position) + " to " + PointMm(goal.position));
+    d.notes.push_back({s.loc, "the state '" + s.name + "' is here"});
+    PartNotes(d, hits);
   }
 
   void TableNote(Diagnostic& d) const {
@@ -292,9 +318,14 @@ class Walker {
         return;
     }
     d->notes.push_back({s.loc, "the state '" + s.name + "' is a transfer here"});
-    for (const std::string& b : t.path.blocking) {
+    PartNotes(*d, t.path.blocking);
+  }
+
+  // A note at each part in the way: fixed, assembled, or still where it starts.
+  void PartNotes(Diagnostic& d, const std::vector<std::string>& blocking) const {
+    for (const std::string& b : blocking) {
       if (b == "the table") {
-        TableNote(*d);
+        TableNote(d);
         continue;
       }
       int i = project_.FindPart(b);
@@ -302,11 +333,11 @@ class Walker {
       const model::Part& part = project_.parts[i];
       bool at_start = !part.fixed && part.start && poses_[i].position == part.start->position &&
                       poses_[i].rotation.coeffs() == part.start->rotation.coeffs();
-      d->notes.push_back({part.loc, "'" + b + "' is " +
-                                        (part.fixed ? "fixed"
-                                         : at_start ? "still where it starts"
-                                                    : "assembled") +
-                                        " at this step"});
+      d.notes.push_back({part.loc, "'" + b + "' is " +
+                                       (part.fixed ? "fixed"
+                                        : at_start ? "still where it starts"
+                                                   : "assembled") +
+                                       " at this step"});
     }
   }
 

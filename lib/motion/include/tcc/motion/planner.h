@@ -64,6 +64,14 @@ struct TransferPath {
 /// The path of one transfer. Never throws; deterministic for a given options.seed.
 TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& options);
 
+/// A straight move that is not a transfer (into or out of contact), checked where it can be:
+/// when both its ends keep the margin, the whole line must (kBlocked, with what it runs into
+/// in \p hits, else kFree); when an end does not (the move ends in the contact it is for),
+/// kNotChecked — the assembly analysis sweeps those (spec/geometry.md).
+enum class StraightMove { kFree, kBlocked, kNotChecked };
+StraightMove CheckStraightMove(const TransferProblem& problem, const PlannerOptions& options,
+                               std::vector<std::string>* hits);
+
 /// The lowest z of the body's points with the tool at \p tool (+inf for a body without
 /// points): a move that ends with it under the table is an error too.
 double BodyBottom(const std::vector<BodyPiece>& body, const model::Pose& tool);
