@@ -67,7 +67,9 @@ Pose Interpolate(const Pose& a, const Pose& b, double t) {
 // comes within the margin in between), and at least the margin: a surface crossed between
 // two checks would be within half the margin of the nearer one. \p t_valid: how far (0..1)
 // the move is known to be free.
-bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin, double* t_valid) {
+bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin, double* t_valid,
+              double min_step = -1) {
+  if (min_step < 0) min_step = margin;
   const double total = Travel(a, b, checker.radius());
   *t_valid = 0;
   if (total <= 0) return checker.Valid(b);
@@ -78,7 +80,7 @@ bool MoveFree(const Pose& a, const Pose& b, CellChecker& checker, double margin,
     *t_valid = t;
     if (t >= 1) return true;
     const double bound = checker.ClearanceBound(at, kLookAhead + margin);
-    t = std::min(1.0, t + std::max(bound - margin, margin) / total);
+    t = std::min(1.0, t + std::max(bound - margin, min_step) / total);
   }
 }
 
@@ -221,6 +223,25 @@ StraightMove CheckStraightMove(const TransferProblem& problem, const PlannerOpti
     return StraightMove::kFree;
   *hits = StraightHits(problem, checker, options.margin);
   return StraightMove::kBlocked;
+}
+
+std::vector<std::string> ContactMoveHits(TransferProblem problem) {
+  // Touching is allowed (the table under a part set down on it; the parts the move is for are
+  // not among the obstacles); crossing is not. Checked every millimetre where anything is near.
+  constexpr double kTouch = 1e-4, kStep = 1e-3;
+  problem.table_height -= 2 * kTouch;
+  CellChecker checker(problem, kTouch);
+  double free_to = 0;
+  std::vector<std::string> hits;
+  if (MoveFree(problem.start, problem.goal, checker, kTouch, &free_to, kStep)) return hits;
+  // What is crossed: from the last free pose on, step by step, the first pose that crosses.
+  const double total = Travel(problem.start, problem.goal, checker.radius());
+  const double dt = total > 0 ? kStep / total : 1.0;
+  for (double t = free_to; hits.empty(); t = std::min(1.0, t + dt)) {
+    checker.Valid(Interpolate(problem.start, problem.goal, t), &hits);
+    if (t >= 1) break;
+  }
+  return hits;
 }
 
 TransferPath PlanTransfer(const TransferProblem& problem, const PlannerOptions& options) {

@@ -10,9 +10,11 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "tcc/collision/collision_mesh.h"
+#include "tcc/collision/penetration.h"
 #include "tcc/support/number_format.h"
 #include "tcc/support/strings.h"
 
@@ -87,7 +89,12 @@ class Walker {
  public:
   Walker(const model::Project& project, const TransferOptions& options, DiagnosticEngine& diags)
       : project_(project), options_(options), diags_(diags), tcp_(options.home) {
-    for (const model::Part& p : project.parts) poses_.push_back(p.start ? *p.start : p.pose);
+    for (const model::Part& p : project.parts) {
+      poses_.push_back(p.start ? *p.start : p.pose);
+      // A part that is not fixed and has no `start:` is nowhere tcc knows of until it is
+      // assembled (its assembled pose stands in for where it is picked): not an obstacle.
+      present_.push_back(p.fixed || p.start.has_value());
+    }
   }
 
   void Instance(model::TaskInstance& inst, int step, int steps) {
@@ -100,11 +107,13 @@ class Walker {
     const bool other_arm = hand && hand->value &&
                            hand->value->type.kind == model::ValueKind::kInt && hand->value->i != 0;
     if (options_.by_human.count(inst.path) || other_arm || !inst.fsm) {
-      if (part >= 0 && task && IsAssemblyTask(*task)) poses_[part] = project_.parts[part].pose;
+      if (part >= 0 && task && IsAssemblyTask(*task)) Put(part, project_.parts[part].pose);
       return;
     }
     bundle::Fsm& fsm = *inst.fsm;
     task_reported_ = false;
+    part_ = part;
+    target_ = task && task->target && task->target->valid() ? task->target->part_index : -1;
     std::string state = fsm.initial;
     // A state machine's nominal path visits each state once; the bound stops a loop.
     for (size_t n = 0; n <= fsm.states.size() && !state.empty(); ++n) {
@@ -124,9 +133,9 @@ class Walker {
         // not known, so the part is not part of the moving body.
         grip_known_ = tcp_known_;
       } else if (g < 0 && held_ >= 0) {
-        poses_[held_] = task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
-                        : grip_known_ && tcp_known_                    ? tcp_ * grip_
-                                                                       : project_.parts[held_].pose;
+        Put(held_, task && IsAssemblyTask(*task) && held_ == part ? project_.parts[held_].pose
+                   : grip_known_ && tcp_known_                    ? tcp_ * grip_
+                                                                  : project_.parts[held_].pose);
         held_ = -1;
       }
       state = exit->to;
@@ -134,13 +143,13 @@ class Walker {
     // An assembly task leaves its part assembled and not held, whatever its state machine
     // says (a press closes the gripper on the part and retracts); a hold keeps its part.
     if (part >= 0 && task && IsAssemblyTask(*task)) {
-      poses_[part] = project_.parts[part].pose;
+      Put(part, project_.parts[part].pose);
       if (held_ == part) held_ = -1;
     }
   }
 
   std::vector<Transfer> take() { return std::move(transfers_); }
-  void Place(int part, const Pose& pose) { poses_[part] = pose; }
+  void Place(int part, const Pose& pose) { Put(part, pose); }
   void SetTool(const Pose& tcp) { tcp_ = tcp; }
   const Pose& tool() const { return tcp_; }
 
@@ -184,7 +193,7 @@ class Walker {
     }
     if (goal && !s.transfer) {
       CheckAboveTable(inst, s, *goal);
-      if (tcp_known_ && !reported_) CheckStraight(inst, s, *goal, step, steps);
+      if (tcp_known_ && !reported_) CheckStraight(inst, s, *goal, step, steps, part_, target_);
     }
     if (goal) {
       tcp_ = *goal;
@@ -226,9 +235,28 @@ class Walker {
   // A move between two clear poses that is not a transfer (from above the place down to
   // the approach): the straight line must stay clear, as a transfer's would.
   void CheckStraight(const model::TaskInstance& inst, const bundle::State& s, const Pose& goal,
-                     int step, int steps) {
+                     int step, int steps, int part, int target) {
     std::vector<std::string> hits;
-    if (CheckStraightMove(Problem(goal), options_.planner, &hits) != StraightMove::kBlocked) return;
+    StraightMove m = CheckStraightMove(Problem(goal), options_.planner, &hits);
+    if (m == StraightMove::kNotChecked) {
+      // Into or out of the contact it is for: without the parts it touches there (the task's
+      // part and target, what the held part touches where it is assembled), nothing may be
+      // crossed on the way.
+      std::set<int> exempt = {part, target};
+      if (held_ >= 0) {
+        for (int c : AssembledContacts(held_)) exempt.insert(c);
+      }
+      TransferProblem p = Problem(goal);
+      std::vector<Obstacle> kept;
+      for (const Obstacle& o : p.obstacles) {
+        if (!exempt.count(project_.FindPart(o.name))) kept.push_back(o);
+      }
+      p.obstacles = std::move(kept);
+      hits = ContactMoveHits(std::move(p));
+      if (hits.empty()) return;
+    } else if (m == StraightMove::kFree) {
+      return;
+    }
     reported_ = true;
     if (task_reported_) return;  // one finding per task: the first
     task_reported_ = true;
@@ -258,6 +286,31 @@ class Walker {
     }
   }
 
+  // The parts \p part touches (within 0.1 mm) where it is assembled, the others where they are.
+  const std::set<int>& AssembledContacts(int part) {
+    auto it = contacts_.find(part);
+    if (it != contacts_.end()) return it->second;
+    std::set<int>& out = contacts_[part];
+    const model::Mesh* mesh = MeshOf(project_, project_.parts[part]);
+    if (!mesh) return out;
+    auto a = collision::MeshCache::Shared().Get(*mesh);
+    collision::PlacedScratch scratch;
+    for (size_t j = 0; j < project_.parts.size(); ++j) {
+      const model::Mesh* other = MeshOf(project_, project_.parts[j]);
+      if (static_cast<int>(j) == part || !other || !present_[j]) continue;
+      auto b = collision::MeshCache::Shared().Get(*other);
+      double d =
+          collision::PlacedDistance(*a, project_.parts[part].pose, *b, poses_[j], 1e-4, scratch);
+      if (d <= 1e-4) out.insert(static_cast<int>(j));
+    }
+    return out;
+  }
+
+  void Put(int part, const Pose& pose) {
+    poses_[part] = pose;
+    present_[part] = true;
+  }
+
   TransferProblem Problem(const Pose& goal) const {
     TransferProblem p;
     p.start = tcp_;
@@ -271,7 +324,7 @@ class Walker {
       if (const model::Mesh* m = MeshOf(project_, part)) p.body.push_back({part.name, m, grip_});
     }
     for (size_t i = 0; i < project_.parts.size(); ++i) {
-      if (static_cast<int>(i) == held_) continue;
+      if (static_cast<int>(i) == held_ || !present_[i]) continue;
       const model::Part& part = project_.parts[i];
       if (const model::Mesh* m = MeshOf(project_, part))
         p.obstacles.push_back({part.name, m, poses_[i]});
@@ -344,11 +397,14 @@ class Walker {
   const model::Project& project_;
   const TransferOptions& options_;
   DiagnosticEngine& diags_;
-  std::vector<Pose> poses_;  // every part where it is now
+  std::vector<Pose> poses_;    // every part where it is now
+  std::vector<bool> present_;  // and whether it is there (see the constructor)
   Pose tcp_;
   bool tcp_known_ = true;
-  bool reported_ = false;       // the tool's pose was reported as blocked
-  bool task_reported_ = false;  // this task has a finding
+  bool reported_ = false;                  // the tool's pose was reported as blocked
+  int part_ = -1, target_ = -1;            // the current task's part and target part
+  std::map<int, std::set<int>> contacts_;  // AssembledContacts, by part
+  bool task_reported_ = false;             // this task has a finding
   int held_ = -1;
   Pose grip_;               // the held part in the tool frame
   bool grip_known_ = true;  // grip_ is known at compile time

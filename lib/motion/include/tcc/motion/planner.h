@@ -72,6 +72,11 @@ enum class StraightMove { kFree, kBlocked, kNotChecked };
 StraightMove CheckStraightMove(const TransferProblem& problem, const PlannerOptions& options,
                                std::vector<std::string>* hits);
 
+/// A move into or out of contact (an end does not keep the margin), checked with the parts it
+/// is for left out of \p problem's obstacles: what it crosses on its straight way (touching is
+/// allowed, the table included); empty when nothing.
+std::vector<std::string> ContactMoveHits(TransferProblem problem);
+
 /// The lowest z of the body's points with the tool at \p tool (+inf for a body without
 /// points): a move that ends with it under the table is an error too.
 double BodyBottom(const std::vector<BodyPiece>& body, const model::Pose& tool);
