@@ -1,6 +1,7 @@
 #include "cell_checker.h"
 
 #include <algorithm>
+#include <array>
 
 namespace tcc::motion {
 
@@ -9,13 +10,19 @@ namespace {
 using model::Pose;
 using model::Vec3;
 
+// The eight corners of \p box placed at \p pose.
+std::array<Vec3, 8> Corners(const collision::Box& box, const Pose& pose) {
+  std::array<Vec3, 8> out;
+  for (int i = 0; i < 8; ++i) {
+    out[i] = pose.Apply(Vec3((i & 1) ? box.hi.x() : box.lo.x(), (i & 2) ? box.hi.y() : box.lo.y(),
+                             (i & 4) ? box.hi.z() : box.lo.z()));
+  }
+  return out;
+}
+
 collision::Box PlacedBox(const collision::Box& local, const Pose& pose) {
   collision::Box out;
-  for (int i = 0; i < 8; ++i) {
-    Vec3 c((i & 1) ? local.hi.x() : local.lo.x(), (i & 2) ? local.hi.y() : local.lo.y(),
-           (i & 4) ? local.hi.z() : local.lo.z());
-    out.Add(pose.Apply(c));
-  }
+  for (const Vec3& c : Corners(local, pose)) out.Add(c);
   return out;
 }
 
@@ -46,12 +53,9 @@ CellChecker::CellChecker(const TransferProblem& problem, double margin)
     p.name = b.name;
     p.mesh = collision::MeshCache::Shared().Get(*b.mesh);
     p.in_tool = b.in_tool;
-    const collision::Box& box = p.mesh->bounds();
-    for (int i = 0; i < 8; ++i) {
-      Vec3 c((i & 1) ? box.hi.x() : box.lo.x(), (i & 2) ? box.hi.y() : box.lo.y(),
-             (i & 4) ? box.hi.z() : box.lo.z());
-      p.corners.push_back(b.in_tool.Apply(c));
-      radius_ = std::max(radius_, p.corners.back().norm());
+    for (const Vec3& c : Corners(p.mesh->bounds(), b.in_tool)) {
+      p.corners.push_back(c);
+      radius_ = std::max(radius_, c.norm());
     }
   }
   for (const Obstacle& o : problem.obstacles) {

@@ -27,14 +27,9 @@ using model::Pose;
 // Below the table by less than this (m) is on it (a part set down on the table).
 constexpr double kTableTolerance = 1e-4;
 
-std::string Mm(double metres) {
-  return FormatSignificant(TidyNumber(std::round(metres * 1e4) / 10), 7) + " mm";
-}
+std::string Mm(double metres) { return LengthMm(metres); }
 
-std::string PointMm(const model::Vec3& p) {
-  auto c = [](double m) { return FormatSignificant(TidyNumber(std::round(m * 1e4) / 10), 7); };
-  return "[" + c(p.x()) + ", " + c(p.y()) + ", " + c(p.z()) + "] mm";
-}
+std::string PointMm(const model::Vec3& p) { return tcc::PointMm(p.x(), p.y(), p.z()); }
 
 // The nominal exit of a state: its first transition that does not lead to a failure.
 const bundle::Transition* NominalExit(const bundle::Fsm& fsm, const std::string& from) {

@@ -30,16 +30,11 @@ constexpr double kTableTolerance = 1e-6;
 // Over a limit by less than this fraction is at it (rounding of folded values).
 constexpr double kLimitTolerance = 1e-9;
 
-std::string Mm(double metres) {
-  return FormatSignificant(TidyNumber(std::round(metres * 1e4) / 10), 7) + " mm";
-}
+std::string Mm(double metres) { return LengthMm(metres); }
 
 std::string Num(double v) { return FormatSignificant(TidyNumber(v), 4); }
 
-std::string PointMm(const model::Vec3& p) {
-  auto c = [](double m) { return FormatSignificant(TidyNumber(std::round(m * 1e4) / 10), 7); };
-  return "[" + c(p.x()) + ", " + c(p.y()) + ", " + c(p.z()) + "] mm";
-}
+std::string PointMm(const model::Vec3& p) { return tcc::PointMm(p.x(), p.y(), p.z()); }
 
 std::string ModelNames(const model::Project& project) {
   std::vector<std::string> names;

@@ -61,6 +61,18 @@ std::string FormatFixed(double value, int decimals) {
   return ToChars(value, std::chars_format::fixed, decimals);
 }
 
+namespace {
+std::string MmNumber(double metres) {
+  return FormatSignificant(TidyNumber(std::round(metres * 1e4) / 10), 7);
+}
+}  // namespace
+
+std::string LengthMm(double metres) { return MmNumber(metres) + " mm"; }
+
+std::string PointMm(double x, double y, double z) {
+  return "[" + MmNumber(x) + ", " + MmNumber(y) + ", " + MmNumber(z) + "] mm";
+}
+
 std::string FormatSignificant(double value, int digits) {
   if (!std::isfinite(value)) return NonFinite(value);
   return ToChars(value, std::chars_format::general, digits);

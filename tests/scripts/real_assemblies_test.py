@@ -413,23 +413,33 @@ def stl_vertices(path):
     return out
 
 
-def ikea_table(root, data):
-    """IKEA's LACK table (clvrai/furniture): four legs onto the fixed top's underside. The
-    MuJoCo file gives the assembled poses, the mesh scales (the top's is not uniform: a per-axis
-    `scale:`) and the weld pairs. As modelled each leg reaches 3.6 mm into the top (the mating
-    check says so per leg); the user lowers the legs by 3.65 mm. Faces from the meshes: each leg's upper end,
-    the top's underside."""
+def lack_model(src):
+    """IKEA LACK's MuJoCo file (clvrai/furniture): the XML root, each mesh's (file, per-axis
+    scale), the bodies, and their names here (the top, leg1..leg4); None when absent."""
     import xml.etree.ElementTree as ET
-    src = os.path.join(data, "ikea_table_lack_0825")
     if not os.path.exists(os.path.join(src, "table_lack_0825.xml")):
-        SKIPPED.append("ikea table (data absent)")
-        return
+        return None
     xml = ET.parse(os.path.join(src, "table_lack_0825.xml")).getroot()
     scales = {m.get("name"): (os.path.basename(m.get("file")), [float(x) for x in m.get("scale").split()])
               for m in xml.iter("mesh")}
     bodies = list(xml.find("worldbody").iter("body"))
     names = {b.get("name"): ("top" if b.get("name").endswith("part4") else "leg" + str(i + 1))
              for i, b in enumerate(bodies)}
+    return xml, scales, bodies, names
+
+
+def ikea_table(root, data):
+    """IKEA's LACK table (clvrai/furniture): four legs onto the fixed top's underside. The
+    MuJoCo file gives the assembled poses, the mesh scales (the top's is not uniform: a per-axis
+    `scale:`) and the weld pairs. As modelled each leg reaches 3.6 mm into the top (the mating
+    check says so per leg); the user lowers the legs by 3.65 mm. Faces from the meshes: each leg's upper end,
+    the top's underside."""
+    src = os.path.join(data, "ikea_table_lack_0825")
+    lack = lack_model(src)
+    if not lack:
+        SKIPPED.append("ikea table (data absent)")
+        return
+    xml, scales, bodies, names = lack
     welds = {tuple(sorted((names[w.get("body1")], names[w.get("body2")]))) for w in xml.iter("weld")}
     p = Project(root, "ikea_table", src, sorted({f for f, _ in scales.values()}))
 
@@ -527,17 +537,12 @@ def ikea_upside_down(root, data):
     report's Transfers table are the bundle's paths (transfer_pictures.py). Then a fixed cage over the last leg makes its transfer impossible:
     the error names the cage."""
     import itertools
-    import xml.etree.ElementTree as ET
     src = os.path.join(data, "ikea_table_lack_0825")
-    if not os.path.exists(os.path.join(src, "table_lack_0825.xml")):
+    lack = lack_model(src)
+    if not lack:
         SKIPPED.append("ikea table upside down (data absent)")
         return
-    xml = ET.parse(os.path.join(src, "table_lack_0825.xml")).getroot()
-    scales = {m.get("name"): (os.path.basename(m.get("file")), [float(x) for x in m.get("scale").split()])
-              for m in xml.iter("mesh")}
-    bodies = list(xml.find("worldbody").iter("body"))
-    names = {b.get("name"): ("top" if b.get("name").endswith("part4") else "leg" + str(i + 1))
-             for i, b in enumerate(bodies)}
+    _, scales, bodies, names = lack
     p = Project(root, "ikea_upside_down", src, sorted({f for f, _ in scales.values()}))
     extents = {}
     for b in bodies:

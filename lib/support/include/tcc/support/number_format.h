@@ -18,6 +18,11 @@ std::string FormatFixed(double value, int decimals);
 /// \p digits significant digits (printf's "%.*g"), for measured values in messages.
 std::string FormatSignificant(double value, int digits);
 
+/// A length in metres as messages give it in millimetres, to 0.1 µm: "12.3 mm"; and a point
+/// the same way: "[0, 300, 87] mm".
+std::string LengthMm(double metres);
+std::string PointMm(double x, double y, double z);
+
 /// The shortest text that reads back as exactly \p value ("0.1", "-90", "1e-06").
 std::string ShortestDouble(double value);
 
