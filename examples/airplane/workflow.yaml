@@ -22,7 +22,7 @@ parts:
   body:
     mesh: meshes/body.stl
     features:
-      wing_frame: {type: plane, axis: [0, 0, 1], position: [0, 0, 40 mm], frame: {position: [0, 0, 40 mm]}}
+      wing_frame: {type: plane, axis: [0, 0, 1], position: [0, 0, 40 mm], frame: {position: [0, 0, 40 mm], rpy: [0, 0, 90 deg]}}
       wing_hole: {type: cylinder, axis: [0, 0, 1], radius: 2.1 mm, center: [0, 0, 25 mm], frame: {position: [0, 0, 40 mm]}}
       rear_hole: {type: cylinder, axis: [0, 0, 1], radius: 2.1 mm, center: [-80 mm, 0, 25 mm], frame: {position: [-80 mm, 0, 40 mm]}}
       grasp: {frame: {position: [70 mm, 0, 40 mm]}}

@@ -13,6 +13,8 @@ tcc_add_library(runtime
     cycles.cpp
     executor.cpp
     executor_state.cpp
+    executor_goals.cpp
+    goals.cpp
     inject.cpp
     json_text.cpp
     motion.cpp

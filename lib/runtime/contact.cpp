@@ -56,6 +56,20 @@ Aabb LocalAabb(const ContactBody& b) {
 
 }  // namespace
 
+CylinderGeom CylinderOf(const bundle::Part& part, const bundle::Cylinder& c,
+                        const ContactParams& params) {
+  CylinderGeom g;
+  auto f = part.features.find(c.feature);
+  if (f != part.features.end()) g.frame = f->second;
+  g.radius = c.radius;
+  g.z0 = c.z_min;
+  g.z1 = c.z_max;
+  g.hole = c.hole;
+  g.blind = c.blind;
+  g.chamfer = c.hole ? (c.chamfer >= 0 ? c.chamfer : params.chamfer) : 0;
+  return g;
+}
+
 MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const CylinderGeom& hole,
                            const Pose& hole_body, const ContactParams& params) {
   MatingResult out;

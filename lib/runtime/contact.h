@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tcc/model/bundle.h"
 #include "tcc/model/part.h"
 #include "tcc/model/pose.h"
 
@@ -37,6 +38,11 @@ struct CylinderGeom {
   bool hole = false, blind = false;
   double chamfer = 0;
 };
+
+/// A bundle part's cylinder in the part's frame (spec/bundle.md "Cylinders"); a hole without a
+/// chamfer of its own gets the default one.
+CylinderGeom CylinderOf(const bundle::Part& part, const bundle::Cylinder& c,
+                        const ContactParams& params);
 
 struct ContactBody {
   std::string name;

@@ -8,6 +8,7 @@
 #include "tcc/support/strings.h"
 
 #include "executor_impl.h"
+#include "goals.h"
 #include "json_text.h"
 
 namespace tcc::runtime {
@@ -116,6 +117,12 @@ RunResult Executor::Run() {
     if (next.empty()) break;
     node = w.FindNode(next);
   }
+  if (outcome == "success") {
+    if (std::optional<std::string> why = CheckAssembly()) {
+      outcome = "not_assembled";
+      result.reason = *why;
+    }
+  }
   result.outcome = outcome;
   result.success = outcome == "success";
   result.final_path = last_path_;
@@ -146,14 +153,20 @@ void Executor::EmitEnd(const RunResult& r) {
   e.json["robot"] = JsonObject(robot);
   // Where every part ended, and how far that is from its assembled pose: what a run that
   // reports success must be judged by.
-  std::map<std::string, std::string> parts, poses;
+  std::map<std::string, std::string> parts, poses, angles;
+  std::vector<std::string> waiting;
   for (const Part& p : bundle_.parts) {
     std::optional<model::Pose> now_pose = backend_.PartPose(p.name);
     if (!now_pose) continue;
-    parts[p.name] = JsonNumber((now_pose->position - p.assembled.position).norm());
+    PartError err = MeasurePart(p, *now_pose);
+    parts[p.name] = JsonNumber(err.position);
+    angles[p.name] = JsonNumber(err.angle * 180 / std::numbers::pi);
+    if (backend_.PartWaiting(p.name)) waiting.push_back(p.name);
     poses[p.name] = JsonNumbers(PoseNumbers(*now_pose));
   }
   e.json["assembly_error"] = JsonObject(parts);
+  e.json["assembly_angle_error"] = JsonObject(angles);
+  if (!waiting.empty()) e.json["in_feeder"] = JsonStrings(waiting);
   e.json["part_poses"] = JsonObject(poses);
   Emit(e);
 }
@@ -186,9 +199,13 @@ Outcome Executor::RunTask(const Task& task) {
   level.entered = now();
   level.entry_position = backend_.sensors().tcp.position;
   levels_.push_back(level);
+  record_ = TaskRecord{};
   Outcome o = RunFsm(task.fsm, task.name);
   ExitHandler(nullptr, task.name);
   levels_.pop_back();
+  if (o.name == "success" && !o.abort_run) {
+    if (std::optional<Outcome> failed = CheckTaskGoal(task)) o = *failed;
+  }
   Event end(now(), "task_end");
   end.Text("task", task.name).Text("outcome", o.name);
   if (!o.reason.empty()) end.Text("reason", o.reason);

@@ -36,6 +36,13 @@ struct Level {
   bool suspended = false;  // its observers are off (a preemption handler runs inside it)
 };
 
+/// What a task's atomic skills did that its goal check needs (goals.h).
+struct TaskRecord {
+  bool screwed = false;             // a screw_in state ran
+  bool tightened = false;           // one ended on `tightened`
+  double torque = 0, required = 0;  // N*m: measured when it ended, and its threshold
+};
+
 struct ArmedInjection {
   const Injection* injection;
   double due = 0;
@@ -69,6 +76,12 @@ class Executor {
   std::vector<const Param*> PendingTeach(const State& s, const Config* overrides) const;
   bool Teach(const Param& p, const std::string& path, Outcome* abort);
   void EmitEnd(const RunResult& r);
+  /// The task's post-condition (goals.h): nullopt when it holds (or cannot be measured).
+  std::optional<Outcome> CheckTaskGoal(const Task& task);
+  /// The run's: every part the program assembles is within tolerance of its assembled pose.
+  std::optional<std::string> CheckAssembly();
+  /// A task's tolerance parameter (m or rad) when it has one, else \p fallback.
+  double Tolerance(const Task* task, const char* param, double fallback);
 
   // Cycles and observers (cycles.cpp).
   Outcome RunCycles();
@@ -111,6 +124,7 @@ class Executor {
   size_t injected_timeout_level_ = 0;
   double dropout_since_ = -1;
   std::optional<Outcome> pending_abort_;  // an abort that arrived while a call ran
+  TaskRecord record_;
   // Teach-in.
   std::set<std::string> taught_keys_;
   std::vector<TaughtValue> taught_;

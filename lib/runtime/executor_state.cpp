@@ -169,6 +169,14 @@ Outcome Executor::RunActivity(const State& s, const std::string& path, const Con
     return o;
   }
   Outcome o = RunCycles();
+  if (s.skill == "screw_in") {
+    // The goal check needs what the drive reached (executor_goals.cpp).
+    record_.screwed = true;
+    record_.tightened = record_.tightened || o.name == "tightened";
+    record_.torque = backend_.sensors().torque.norm();
+    auto t = config.find("torque");
+    if (t != config.end()) record_.required = t->second.AsNumber().value_or(0);
+  }
   if (s.skill == "recognize" && o.name == "found" && backend_.recognized()) {
     Value pose = Value::MakePose(*backend_.recognized());
     std::string target = config.count("result") ? config["result"].str : "result";

@@ -16,6 +16,15 @@ std::string JsonNumbers(const std::vector<double>& v) {
   return out + "]";
 }
 
+std::string JsonStrings(const std::vector<std::string>& v) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ",";
+    out += JsonQuote(v[i]);
+  }
+  return out + "]";
+}
+
 std::vector<double> PoseNumbers(const model::Pose& p) {
   return {p.position.x(), p.position.y(), p.position.z(), p.rotation.x(),
           p.rotation.y(), p.rotation.z(), p.rotation.w()};

@@ -13,6 +13,7 @@
 namespace tcc::runtime {
 
 std::string JsonNumbers(const std::vector<double>& v);
+std::string JsonStrings(const std::vector<std::string>& v);
 /// scalar -> number, vec3 -> [x, y, z], pose -> {"position", "quaternion"}, ...
 std::string ValueJson(const model::Value& v);
 /// An object from already formatted members, keys sorted.

@@ -27,18 +27,7 @@ std::vector<ContactBody> Bodies(const Bundle& b, const SimOptions& o, const Cont
     body.name = p.name;
     auto m = o.meshes.find(p.name);
     if (m != o.meshes.end()) body.mesh = m->second;
-    for (const Cylinder& c : p.cylinders) {
-      CylinderGeom g;
-      auto f = p.features.find(c.feature);
-      if (f != p.features.end()) g.frame = f->second;
-      g.radius = c.radius;
-      g.z0 = c.z_min;
-      g.z1 = c.z_max;
-      g.hole = c.hole;
-      g.blind = c.blind;
-      g.chamfer = c.hole ? (c.chamfer >= 0 ? c.chamfer : params.chamfer) : 0;
-      body.cylinders.push_back(g);
-    }
+    for (const Cylinder& c : p.cylinders) body.cylinders.push_back(CylinderOf(p, c, params));
     bodies.push_back(std::move(body));
   }
   return bodies;
@@ -64,6 +53,7 @@ SimBackend::SimBackend(const Bundle& bundle, const SimOptions& options)
     part_pose_.push_back(pose);
     missing_.push_back(missing);
     in_feeder_.push_back(InFeeder(i, w != options.world.parts.end()));
+    handled_.push_back(false);
     contact_.SetPose(static_cast<int>(i), in_feeder_.back() ? FeederPose(pose) : pose);
   }
   s_.tcp = bundle.robot.home;
@@ -80,7 +70,11 @@ bool SimBackend::InFeeder(size_t i, bool in_world) const {
     return false;
   }
   for (const Task& t : bundle_.tasks) {
-    if (t.part == p.name) return true;
+    // Only a task that brings the part into the cell takes it from a feeder; a part that is
+    // held, pressed or recognised where it is starts in the cell.
+    bool brings =
+        t.type == "insert" || t.type == "place" || t.type == "screw" || t.type == "pick_and_place";
+    if (t.part == p.name && brings) return true;
   }
   return false;
 }
@@ -102,6 +96,16 @@ std::optional<Pose> SimBackend::PartPose(std::string_view part) const {
   int i = PartIndex(part);
   if (i < 0) return std::nullopt;
   return part_pose_[i];
+}
+
+bool SimBackend::PartWaiting(std::string_view part) const {
+  int i = PartIndex(part);
+  return i >= 0 && in_feeder_[i] && i != held_;
+}
+
+bool SimBackend::PartHandled(std::string_view part) const {
+  int i = PartIndex(part);
+  return i >= 0 && handled_[i];
 }
 
 SimStats SimBackend::stats() const {
@@ -213,14 +217,8 @@ double SimBackend::SeatTravel() const {
         if (pc.hole) continue;
         for (const Cylinder& hc : bundle_.parts[j].cylinders) {
           if (!hc.hole) continue;
-          CylinderGeom peg, hole;
-          peg.frame = screw.features.count(pc.feature) ? screw.features.at(pc.feature) : Pose{};
-          peg.radius = pc.radius, peg.z0 = pc.z_min, peg.z1 = pc.z_max;
-          hole.frame = bundle_.parts[j].features.count(hc.feature)
-                           ? bundle_.parts[j].features.at(hc.feature)
-                           : Pose{};
-          hole.radius = hc.radius, hole.z0 = hc.z_min, hole.z1 = hc.z_max, hole.hole = true;
-          hole.chamfer = hc.chamfer >= 0 ? hc.chamfer : params.chamfer;
+          CylinderGeom peg = CylinderOf(screw, pc, params);
+          CylinderGeom hole = CylinderOf(bundle_.parts[j], hc, params);
           std::optional<double> depth =
               PegDepth(peg, part_pose_[held_], hole, part_pose_[j], params);
           if (depth)

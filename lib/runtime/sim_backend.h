@@ -48,6 +48,8 @@ class SimBackend : public Backend {
   void Inject(FaultKind kind) override;
   void ClearFaults() override;
   std::optional<model::Pose> PartPose(std::string_view part) const override;
+  bool PartWaiting(std::string_view part) const override;
+  bool PartHandled(std::string_view part) const override;
   std::optional<model::Pose> recognized() const override { return recognized_; }
   SimStats stats() const;
 
@@ -79,6 +81,7 @@ class SimBackend : public Backend {
   int held_ = -1;
   std::vector<bool> in_feeder_;  // see InFeeder
   std::vector<int> steadied_;    // parts another hand holds in place (Activity::hand)
+  std::vector<bool> handled_;    // held or driven by the robot at some time
   model::Pose grip_;             // the held part in the TCP frame
   Sensors s_;
   size_t cycles_ = 0;

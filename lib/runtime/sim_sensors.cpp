@@ -205,6 +205,7 @@ std::string SimBackend::Grip(bool close) {
     return "done";
   }
   held_ = best;
+  handled_[best] = true;
   grip_ = s_.tcp.Inverse() * part_pose_[best];
   contact_.ResetHistory();
   return "done";

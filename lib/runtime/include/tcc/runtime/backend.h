@@ -123,6 +123,17 @@ class Backend {
 
   /// The current pose of a part in the cell frame, for expressions (`<part>.pose`).
   virtual std::optional<model::Pose> PartPose(std::string_view part) const = 0;
+  /// A part that waits in a feeder (spec/runtime.md "Simulation"): presented to the gripper at
+  /// its start pose but not yet in the cell, so not assembled whatever its pose says.
+  virtual bool PartWaiting(std::string_view part) const {
+    (void)part;
+    return false;
+  }
+  /// Whether the robot has held or driven the part during the run.
+  virtual bool PartHandled(std::string_view part) const {
+    (void)part;
+    return false;
+  }
   /// The pose the last recognize activity found.
   virtual std::optional<model::Pose> recognized() const = 0;
 };
