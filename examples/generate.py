@@ -260,9 +260,10 @@ def airplane():
     model master). Features are given inline in workflow.yaml (no CAD export)."""
     files = {}
     # Fuselage: 200 x 40 x 40 mm as five 40 mm cells; blind M4 core holes (4.2 mm) under the
-    # wing (cell 2, x = 0) and at the rear (cell 0, x = -80 mm).
+    # wing (cell 2, x = 0, 15 mm deep) and at the rear (cell 0, x = -80 mm, 18 mm deep: the
+    # 16 mm screw goes straight into the body there).
     files["meshes/body.stl"] = meshes.block_with_holes(
-        5, 40.0, 40.0, {0: (4.2, 15.0, False), 2: (4.2, 15.0, False)}, n=64).stl_bytes("tcc examples/generate.py body mm")
+        5, 40.0, 40.0, {0: (4.2, 18.0, False), 2: (4.2, 15.0, False)}, n=64).stl_bytes("tcc examples/generate.py body mm")
     # Main wing: 180 x 60 x 6 mm as three 60 mm cells along its length; a 4.5 mm through hole
     # in the middle.
     files["meshes/wing.stl"] = meshes.block_with_holes(

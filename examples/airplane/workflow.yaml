@@ -34,12 +34,16 @@ parts:
       bottom: {type: plane, axis: [0, 0, -1], position: [0, 0, 0]}
       hole1: {type: cylinder, axis: [0, 0, 1], radius: 2.25 mm, center: [0, 0, 0], frame: {position: [0, 0, 6 mm]}}
       grasp: {frame: {position: [40 mm, 0, 6 mm]}}
+  # Seated: the head (7 x 3 mm over a 16 mm shank) on the wing's top face (46 mm), and on the
+  # body's top face (40 mm) at the rear.
   screw1:
     master: screw
     start: {position: [150 mm, 200 mm, 0]}
+    pose: {position: [0, 0, 30 mm]}
   screw2:
     master: screw
     start: {position: [180 mm, 200 mm, 0]}
+    pose: {position: [-80 mm, 0, 24 mm]}
 
 tasks:
   recognize_wing: {type: recognize, part: wing, skill: recognize_part, params: {part: wing}}

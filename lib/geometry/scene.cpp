@@ -28,19 +28,18 @@ Scene BuildScene(const model::Project& project, const std::vector<model::TaskMot
   scene.parts.resize(n);
   scene.boxes.resize(n);
   scene.placing_motion.assign(n, -1);
-  // Instances of a model master without an assembled pose (no `pose:`, CAD placement or
-  // placements row) are placed at run time: they are left out unless they are fixed or a task
-  // assembles them. Other parts default to the identity pose (spec/format.md).
+  // Instances of a model master are placed by the workflow's skill nodes (a screw a
+  // sub-workflow fastens), which the precedence analysis does not order: they are left out
+  // unless they are fixed or a task assembles them, with or without an assembled pose (the
+  // runner checks that pose when the run ends, spec/runtime.md "Goals"). Other parts default
+  // to the identity pose (spec/format.md).
   std::vector<bool> placed(n, false);
   for (const model::TaskMotion& m : motions) {
     if (m.moving_part >= 0 && m.moving_part < static_cast<int>(n)) placed[m.moving_part] = true;
   }
   for (size_t i = 0; i < n; ++i) {
     const Part& part = project.parts[i];
-    const SourceLoc &a = part.pose_loc, &b = part.loc;
-    bool pose_given =
-        part.cad.present || !(a.file == b.file && a.line == b.line && a.column == b.column);
-    placed[i] = placed[i] || pose_given || part.fixed || part.master.empty();
+    placed[i] = placed[i] || part.fixed || part.master.empty();
   }
   ParallelFor(n, threads, [&](size_t i, unsigned) {
     const Part& part = project.parts[i];

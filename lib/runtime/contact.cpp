@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "tcc/collision/penetration.h"
+#include "tcc/collision/triangle_bvh.h"
 
 namespace tcc::runtime {
 
@@ -98,6 +100,7 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
   }
   out.active = true;
   out.clearance = rh - rp;
+  out.entered = zhi > b0 && zlo < b1;
   out.axis = hw.rotation * Vec3::UnitZ();
   std::vector<ContactPoint> pts;
   auto add = [&](const Vec3& p, const Vec3& n, double depth, int id) {
@@ -215,10 +218,6 @@ struct ContactModel::Impl {
       if ((p.id % 10) == 1 || p.id == 20 || p.id == 21) normal_sum += f;
     }
     double drag = params.friction * normal_sum;
-    if (m.clearance > 0 && m.clearance < params.loose_clearance && m.engaged > 0) {
-      drag += std::min(params.fit_max, params.fit_coefficient / m.clearance) *
-              std::min(1.0, m.engaged / 1e-3);
-    }
     if (drag > 0) {
       double v_axial = sign * velocity.dot(m.axis);  // the peg's velocity along the hole axis
       out->force += -sign * drag * std::tanh(v_axial / params.slip_velocity) * m.axis;
@@ -226,10 +225,17 @@ struct ContactModel::Impl {
     }
     out->mated = true;
     out->engaged = std::max(out->engaged, m.engaged);
+    if (m.entered && m.clearance < params.loose_clearance) out->tight_entry = true;
   }
 
+  // The region of an active bore: the analytic model owns the contacts inside it.
+  struct Bore {
+    Pose frame;  // world; z along the hole
+    double radius = 0, z0 = 0, z1 = 0;
+  };
+
   bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt,
-                ContactResult* out) {
+                ContactResult* out, std::vector<Bore>* bores) {
     bool any = false;
     int pair = 0;
     for (const CylinderGeom& a : bodies[moving].cylinders) {
@@ -241,18 +247,31 @@ struct ContactModel::Impl {
         if (!m.active) continue;
         any = true;
         AddMating(m, j, pair, a.hole ? -1.0 : 1.0, velocity, ref, dt, out);
+        const CylinderGeom& h = a.hole ? a : b;
+        constexpr double kSlack = 1e-4;  // m: the meshes' facets around the true surfaces
+        bores->push_back(Bore{(a.hole ? poses[moving] : poses[j]) * h.frame,
+                              h.radius + h.chamfer + kSlack, h.z0 - kSlack, h.z1 + kSlack});
       }
     }
     return any;
   }
 
-  void Mesh(int moving, int j, const Vec3& ref, double dt, ContactResult* out) {
+  // The meshes' contact, except where an active bore's analytic model already accounts for it
+  // (the walls and the bottom, which the meshes resolve too coarsely): a collar, a shoulder, a
+  // head or whatever closes a through hole still stops the part.
+  void Mesh(int moving, int j, const Vec3& ref, double dt, const std::vector<Bore>& bores,
+            ContactResult* out) {
     if (!meshes[moving] || !meshes[j]) return;
     ++narrow_calls;
     uint64_t pair = static_cast<uint64_t>(moving) << 32 | static_cast<uint32_t>(j);
     std::optional<collision::Penetration> p =
         memo.Query(pair, *meshes[moving], poses[moving], *meshes[j], poses[j]);
     if (!p) return;
+    for (const Bore& b : bores) {
+      Vec3 local = b.frame.Inverse().Apply(p->point);
+      if (std::hypot(local.x(), local.y()) < b.radius && local.z() > b.z0 && local.z() < b.z1)
+        return;
+    }
     double depth = std::max(p->depth, 1e-7);
     // The normal points from the first mesh (the moving one) into the second.
     Vec3 force = -Force(static_cast<long>(j) << 20 | 0xff, depth, dt) * p->normal;
@@ -299,6 +318,37 @@ int ContactModel::size() const { return static_cast<int>(impl_->bodies.size()); 
 size_t ContactModel::narrow_phase_calls() const { return impl_->narrow_calls; }
 size_t ContactModel::penetration_tests() const { return impl_->memo.stats().penetrations; }
 
+double ContactModel::Bottom(int body) const {
+  const Impl& m = *impl_;
+  const Aabb& box = m.world[body];
+  if (box.empty()) return std::numeric_limits<double>::infinity();
+  const model::Mesh* mesh = m.bodies[body].mesh;
+  if (box.min.z() > 0 || !mesh) return box.min.z();  // the box is exact enough above the table
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : mesh->vertices) lowest = std::min(lowest, m.poses[body].Apply(v).z());
+  return lowest;
+}
+
+bool ContactModel::Inside(int body, const Vec3& point) const {
+  const Impl& m = *impl_;
+  if (!m.meshes[body]) return false;
+  return collision::ContainsPoint(m.meshes[body]->bvh(), m.poses[body].Inverse().Apply(point));
+}
+
+bool ContactModel::MeshTouches(int body) {
+  Impl& m = *impl_;
+  if (!m.meshes[body]) return false;
+  for (int j = 0; j < size(); ++j) {
+    if (j == body || !m.meshes[j] || !m.world[body].Overlaps(m.world[j], 1e-3)) continue;
+    ++m.narrow_calls;
+    uint64_t pair = static_cast<uint64_t>(body) << 32 | static_cast<uint32_t>(j);
+    if (m.memo.Query(pair, *m.meshes[body], m.poses[body], *m.meshes[j], m.poses[j])) return true;
+  }
+  return false;
+}
+
+bool ContactModel::HasMesh(int body) const { return impl_->meshes[body] != nullptr; }
+
 void ContactModel::ResetHistory() {
   impl_->prev_depth.clear();
   impl_->next_depth.clear();
@@ -319,7 +369,9 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
     size_t before = out.others.size();
     bool touching_before = out.touching;
     out.touching = false;
-    if (!m.Analytic(moving, j, velocity, ref, dt, &out)) m.Mesh(moving, j, ref, dt, &out);
+    std::vector<Impl::Bore> bores;
+    m.Analytic(moving, j, velocity, ref, dt, &out, &bores);
+    m.Mesh(moving, j, ref, dt, bores, &out);
     if (out.touching && out.others.size() == before) out.others.push_back(j);
     out.touching |= touching_before;
   }

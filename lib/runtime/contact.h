@@ -19,16 +19,14 @@ using model::Pose;
 using model::Vec3;
 
 struct ContactParams {
-  double stiffness = 2e5;           // N/m
-  double damping = 300;             // N*s/m, on the penetration rate
-  double friction = 0.1;            // Coulomb coefficient on wall and chamfer normal forces
-  double fit_coefficient = 7.5e-4;  // N*m: a tight fit's drag is this / radial clearance
-  double fit_max = 50;              // N
-  double loose_clearance = 5e-4;    // m radial: above it a fit has no drag
-  double slip_velocity = 1e-3;      // m/s: friction is regularised below it
-  double chamfer = 5e-4;            // m: default entry chamfer of holes
-  double align_cos = 0.996194698;   // cos 5 deg: axes closer than this mate analytically
-  double capture_margin = 2e-3;     // m
+  double stiffness = 2e5;          // N/m
+  double damping = 300;            // N*s/m, on the penetration rate
+  double friction = 0.1;           // Coulomb coefficient on wall and chamfer normal forces
+  double loose_clearance = 5e-4;   // m radial: under it a fit is tight (tight_entry)
+  double slip_velocity = 1e-3;     // m/s: friction is regularised below it
+  double chamfer = 5e-4;           // m: default entry chamfer of holes
+  double align_cos = 0.996194698;  // cos 5 deg: axes closer than this mate analytically
+  double capture_margin = 2e-3;    // m
 };
 
 /// A cylinder in a body's frame: along `frame`'s z from z0 to z1.
@@ -65,6 +63,7 @@ struct MatingResult {
   bool active = false;
   std::vector<ContactPoint> points;
   double engaged = 0;         // length of peg inside the bore beyond the chamfer (m)
+  bool entered = false;       // the peg reaches past the hole's entry
   double clearance = 0;       // radial (m)
   Vec3 axis = Vec3::UnitZ();  // the hole's axis (into the hole) in the cell frame
 };
@@ -88,6 +87,9 @@ struct ContactResult {
   /// step needs to stay stable for any damping.
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();
   bool mated = false;  // an analytic pair is active
+  /// An active pair with a tight fit (radial clearance under ContactParams::loose_clearance)
+  /// whose peg has crossed the hole's entry: a part that falls does not slide in by itself.
+  bool tight_entry = false;
   double engaged = 0;  // of the deepest active pair
 };
 
@@ -106,6 +108,16 @@ class ContactModel {
   /// Contact of body \p moving (already at its new pose, moving with \p velocity) with the
   /// others; torques about \p ref.
   ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt);
+  /// The height of a body's lowest point in the cell frame (the table test): its mesh's
+  /// lowest vertex (its cylinders' ends without a mesh); +inf for a body with neither.
+  double Bottom(int body) const;
+  /// Whether \p point (cell frame) is inside the closed mesh of \p body (false without one).
+  bool Inside(int body, const Vec3& point) const;
+  /// Whether the mesh of \p body touches or crosses the mesh of another body (no analytic
+  /// model: what a screw's head or tip runs into).
+  bool MeshTouches(int body);
+  /// Whether \p body has a mesh.
+  bool HasMesh(int body) const;
   /// Forget damping history (a new activity, a grasp or a release).
   void ResetHistory();
   /// Mesh pairs tested so far (for the benchmark's cost report), and how many of them needed

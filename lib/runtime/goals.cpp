@@ -17,6 +17,12 @@ std::optional<model::Vec3> ShaftAxis(const Part& part) {
     model::Pose frame = f != part.features.end() ? f->second : model::Pose{};
     return frame.rotation * model::Vec3::UnitZ();
   }
+  // A screw (or a pin) given by its tip and head frames is round about the line through them.
+  auto tip = part.features.find("tip"), head = part.features.find("head");
+  if (tip != part.features.end() && head != part.features.end()) {
+    model::Vec3 d = head->second.position - tip->second.position;
+    if (d.norm() > 1e-9) return model::Vec3(d.normalized());
+  }
   return std::nullopt;
 }
 

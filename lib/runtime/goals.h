@@ -27,8 +27,8 @@ struct PartError {
 /// The error of \p part at \p now against its assembled pose.
 PartError MeasurePart(const Part& part, const model::Pose& now);
 
-/// The axis (part frame) about which a part is round: the first shaft among its cylinders;
-/// nullopt when it has none.
+/// The axis (part frame) about which a part is round: the first shaft among its cylinders,
+/// else the line from its `tip` frame to its `head` frame; nullopt when it has neither.
 std::optional<model::Vec3> ShaftAxis(const Part& part);
 
 /// How deep the part's shaft is in the target's hole (m from the hole's entry) with both at the

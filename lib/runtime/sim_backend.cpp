@@ -181,8 +181,23 @@ BeginResult SimBackend::Begin(const Activity& a) {
       return BeginResult::Rejected("speed and pitch must be positive");
     screw_angle_ = 0;
     seat_angle_ = -1;
-    seat_travel_ = SeatTravel();
     axis_ = -(task_frame_.rotation * Vec3::UnitZ());
+    if (held_ < 0) {
+      // The bit takes the screw whose head it is on (a magnetic bit); it drives it, and lets
+      // go of it when the drive stops.
+      int screw = ScrewAtBit();
+      if (screw >= 0) {
+        held_ = screw;
+        driven_ = true;
+        handled_[screw] = true;
+        grip_ = s_.tcp.Inverse() * part_pose_[screw];
+      }
+    }
+    screw_in_hole_ = held_ >= 0 && InHole(held_);
+    // A screw with a mesh seats where it meets what it fastens; without one, the cylinders'
+    // depth (or a few turns) says where.
+    seat_travel_ = held_ >= 0 && contact_.HasMesh(held_) ? std::numeric_limits<double>::infinity()
+                                                         : SeatTravel();
     mode_ = Mode::kScrew;
     s_.force_mode = true;
     return BeginResult::Started();
@@ -205,6 +220,114 @@ BeginResult SimBackend::Begin(const Activity& a) {
   timed_end_ = s_.time + duration;
   mode_ = Mode::kTimed;
   return BeginResult::Started();
+}
+
+int SimBackend::ScrewAtBit() const {
+  int best = -1;
+  double best_distance = k_.grasp_tolerance;
+  for (size_t i = 0; i < bundle_.parts.size(); ++i) {
+    const Part& p = bundle_.parts[i];
+    auto head = p.features.find("head");
+    if (p.fixed || head == p.features.end() || in_feeder_[i]) continue;
+    double d = (part_pose_[i].Apply(head->second.position) - s_.tcp.position).norm();
+    if (d < best_distance || (p.name == act_.part && d <= best_distance)) {
+      best = static_cast<int>(i);
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+// A screw's thread bites when its tip is in a hole: by the cylinders, a shaft of the screw
+// aligned with a hole of another part and reaching into it; by the meshes, the point just
+// ahead of the tip is free while a ring around it, a little wider than the shank, is inside
+// one other part's material.
+bool SimBackend::InHole(int screw) const {
+  const Part& p = bundle_.parts[screw];
+  ContactParams params;
+  for (size_t j = 0; j < bundle_.parts.size(); ++j) {
+    if (static_cast<int>(j) == screw) continue;
+    for (const Cylinder& pc : p.cylinders) {
+      for (const Cylinder& hc : bundle_.parts[j].cylinders) {
+        if (pc.hole || !hc.hole) continue;
+        if (PegDepth(CylinderOf(p, pc, params), part_pose_[screw],
+                     CylinderOf(bundle_.parts[j], hc, params), part_pose_[j], params))
+          return true;
+      }
+    }
+  }
+  auto m = options_.meshes.find(p.name);
+  if (m == options_.meshes.end() || !m->second) return false;
+  auto tip_feature = p.features.find("tip");
+  const Pose& pose = part_pose_[screw];
+  Vec3 tip =
+      pose.Apply(tip_feature != p.features.end() ? tip_feature->second.position : Vec3::Zero());
+  // The shank's radius: the widest vertex within 3 mm of the tip, across the drive axis.
+  double shank = 0;
+  for (const Vec3& v : m->second->vertices) {
+    Vec3 d = pose.Apply(v) - tip;
+    double along = d.dot(axis_);
+    if (along > -3e-3 && along < 1e-3) shank = std::max(shank, (d - along * axis_).norm());
+  }
+  const Vec3 ahead = tip + axis_ * 1e-3;
+  Vec3 u = axis_.unitOrthogonal(), w = axis_.cross(u);
+  const double ring = shank + k_.hole_probe;
+  for (size_t j = 0; j < bundle_.parts.size(); ++j) {
+    const int body = static_cast<int>(j);
+    if (body == screw || !contact_.HasMesh(body) || contact_.Inside(body, ahead)) continue;
+    bool around = true;
+    for (int k = 0; k < 8 && around; ++k) {
+      double a = k * std::numbers::pi / 4;
+      around = contact_.Inside(body, ahead + ring * (std::cos(a) * u + std::sin(a) * w));
+    }
+    if (around) return true;
+  }
+  return false;
+}
+
+// A part let go falls straight down (no toppling) until it touches something: a support
+// under it, the table, or the entry of a tight fit, which its weight does not push it into.
+void SimBackend::Drop(int part) {
+  if (bundle_.parts[part].fixed || in_feeder_[part]) return;
+  auto rests = [&](const Pose& at) {
+    contact_.ResetHistory();
+    contact_.SetPose(part, at);
+    ContactResult r = contact_.Compute(part, Vec3(0, 0, -0.1), at.position, dt_);
+    AddTable(part, &r);
+    // Whatever it touches holds it: the contact normals of coarse meshes do not say reliably
+    // which side supports it.
+    return r.tight_entry || r.touching;
+  };
+  Pose p = part_pose_[part];
+  double fallen = 0;
+  while (fallen < k_.drop_limit && !rests(p)) {
+    p.position.z() -= k_.drop_step;
+    fallen += k_.drop_step;
+  }
+  if (fallen > 0) {
+    // Between the last free step and the first resting one: where it first rests.
+    double free = p.position.z() + k_.drop_step, resting = p.position.z();
+    for (int i = 0; i < 8; ++i) {
+      Pose mid = p;
+      mid.position.z() = 0.5 * (free + resting);
+      (rests(mid) ? resting : free) = mid.position.z();
+    }
+    p.position.z() = resting;
+  }
+  part_pose_[part] = p;
+  contact_.SetPose(part, p);
+  contact_.ResetHistory();
+}
+
+// The table: a spring under the work surface, like the parts' contacts.
+void SimBackend::AddTable(int body, ContactResult* result) const {
+  double depth = k_.table_height - contact_.Bottom(body);
+  if (depth <= 0) return;
+  const double k = ContactParams{}.stiffness;
+  result->force += Vec3::UnitZ() * (k * depth);
+  result->touching = true;
+  result->stiffness += k * Vec3::UnitZ() * Vec3::UnitZ().transpose();
+  result->max_depth = std::max(result->max_depth, depth);
 }
 
 double SimBackend::SeatTravel() const {
@@ -283,14 +406,22 @@ void SimBackend::ForceStep(double t) {
 
 void SimBackend::ScrewStep() {
   double w = screw_speed_;
-  if (seat_angle_ < 0) {
+  if (seat_angle_ < 0 && screw_in_hole_) {
+    // The thread bites: the screw advances by its pitch per turn, carrying the tool, until it
+    // seats (its head on the part, or its tip at the bottom of a blind hole).
     double advance = pitch_ / (2 * std::numbers::pi) * w * dt_;
     travelled_ += advance;
-    if (travelled_ >= seat_travel_) seat_angle_ = screw_angle_;
     vel_ = axis_ * (advance / dt_);
     SetTcp(Pose{s_.tcp.position + axis_ * advance, s_.tcp.rotation});
+    bool seated = travelled_ >= seat_travel_;
+    if (!seated && contact_.HasMesh(held_)) {
+      ContactResult table;
+      AddTable(held_, &table);
+      seated = table.touching || contact_.MeshTouches(held_);
+    }
+    if (seated) seat_angle_ = screw_angle_;
   } else {
-    vel_.setZero();
+    vel_.setZero();  // seated, or spinning on a screw that is not in a hole (or on nothing)
   }
   screw_angle_ += w * dt_;
   if (held_ >= 0) {
@@ -305,6 +436,13 @@ void SimBackend::ScrewStep() {
 }
 
 void SimBackend::BeginStop() {
+  if (driven_) {
+    // The bit lets go of the screw; its thread holds it where it is.
+    contact_.SetPose(held_, part_pose_[held_]);
+    held_ = -1;
+    driven_ = false;
+    contact_.ResetHistory();
+  }
   if (mode_ == Mode::kMove || mode_ == Mode::kForce || mode_ == Mode::kScrew) {
     mode_ = Mode::kStop;
     if (vel_.norm() < 1e-12) StopStep();

@@ -30,6 +30,10 @@ struct SimConstants {
   double screw_seat_stiffness = 5;  // N*m/rad once seated
   double screw_pitch = 7e-4;        // m per turn
   double screw_turns = 5;           // turns to seat when the geometry gives no depth
+  double table_height = 0;          // m: the work surface (the plane z = 0 of the cell)
+  double drop_step = 2.5e-4;        // m: a released part falls in steps of this until it rests
+  double drop_limit = 1.0;          // m: at most this far
+  double hole_probe = 1.5e-3;       // m beyond a screw's shank: the ring that finds a hole
   double spike_factor = 1.5;        // force_spike: this times the robot's max_force
   double spike_time = 0.005;        // s
 };
@@ -67,6 +71,10 @@ class SimBackend : public Backend {
   bool InFeeder(size_t part, bool in_world) const;
   static model::Pose FeederPose(const model::Pose& pose);
   double SeatTravel() const;
+  void Drop(int part);
+  void AddTable(int body, ContactResult* result) const;
+  int ScrewAtBit() const;
+  bool InHole(int screw) const;
   double Gaussian();
   static std::string Str(const Activity& a, const char* key);
   static double Num(const Activity& a, const char* key, double fallback);
@@ -104,6 +112,9 @@ class SimBackend : public Backend {
   // Screwing.
   double screw_angle_ = 0, screw_speed_ = 0, seat_angle_ = -1, seat_travel_ = 0, pitch_ = 0;
   double travelled_ = 0;
+  bool driven_ = false;  // the bit holds the screw held_ (it came to the bit, not the gripper)
+  bool screw_in_hole_ = false;  // the screw's tip is in a hole, so its thread bites
+  bool table_contact_ = false;
   // Timed activities (gripper, tool change, recognize).
   double timed_end_ = 0;
   // Faults.

@@ -29,6 +29,9 @@ void SimBackend::UpdateSensors(double t) {
   }
   if (held_ >= 0 && !screwing && !in_feeder_[held_]) {
     contact_result_ = contact_.Compute(held_, vel_, s_.tcp.position, dt_);
+    const bool on_parts = contact_result_.touching;
+    AddTable(held_, &contact_result_);
+    table_contact_ = contact_result_.touching && !on_parts;
     force = -contact_result_.force;  // what the tool exerts on the surroundings
     torque = -contact_result_.torque;
   }
@@ -52,7 +55,8 @@ void SimBackend::UpdateSensors(double t) {
     torque += task_frame_.rotation * (local * engaged);
   }
   if (screwing) {
-    double resist = k_.screw_run_torque;
+    // Only a screw whose thread bites resists the bit.
+    double resist = held_ >= 0 && screw_in_hole_ ? k_.screw_run_torque : 0.0;
     if (seat_angle_ >= 0) resist += k_.screw_seat_stiffness * (screw_angle_ - seat_angle_);
     torque += axis_ * resist;
   }
@@ -72,6 +76,8 @@ void SimBackend::UpdateSensors(double t) {
     s_.collision_with = "an injected obstacle";
   } else if (s_.collision && !contact_result_.others.empty()) {
     s_.collision_with = contact_.name(contact_result_.others.front());
+  } else if (s_.collision && table_contact_) {
+    s_.collision_with = "the table";
   }
   s_.force = force;
   s_.torque = torque;
@@ -165,9 +171,10 @@ std::string SimBackend::Grip(bool close) {
   if (!close) {
     if (act_.hand != 0) return "done";
     if (held_ >= 0) {
+      int released = held_;
       contact_.SetPose(held_, part_pose_[held_]);
       held_ = -1;
-      contact_.ResetHistory();
+      Drop(released);
     }
     s_.gripper = "open";
     return "done";

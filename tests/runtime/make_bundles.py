@@ -133,7 +133,7 @@ def grasp_and_insert(task, part_start, grasp_h, hole_top, length, force, dither,
         tr("postgrasp", "reached", "above_hole"),
         tr("above_hole", "reached", "prehole"),
         tr("prehole", "reached", "approach"),
-        tr("approach", "contact", "insert"),
+        tr("approach", "contact", "insert"), tr("approach", "reached", "insert"),
         tr("insert", "inserted", "retreat", gripper("open")),
         tr("retreat", "reached", "done"),
     ]
@@ -293,7 +293,8 @@ def screwing():
     parts = [
         part("plate", True, True, [0.4, 0.1, 0.0], [0.4, 0.1, 0.0], {"thread": ([0, 0, 0.02], FLIP_Y)},
              [cyl("thread", hole[2], 0.0, 0.015, True, True)]),
-        part("screw", True, False, [0.3, -0.1, 0.0], [0.4, 0.1, 0.01],
+        # Seated with its tip on the pocket's floor (z = 5 mm), the head inside the counterbore.
+        part("screw", True, False, [0.3, -0.1, 0.0], [0.4, 0.1, 0.005],
              {"shaft": ([0, 0, 0], IDENT), "grasp": ([0, 0, 0.013], IDENT)}, [cyl("shaft", 0.002, 0.0, 0.01)]),
     ]
     start, gh = [0.3, -0.1, 0.0], 0.013

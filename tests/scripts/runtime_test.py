@@ -91,9 +91,9 @@ def test_compressor(run_tool, root, tmp):
     events = read_trace(trace)
     for task in ("insert_littlerotor", "insert_bigrotor"):
         fired = [e for e in events if e["ev"] == "observer" and e.get("path") == f"{task}/approach"]
-        expect(f"compressor: {task}'s guarded approach ends on its force observer",
-               len(fired) == 1 and fired[0]["kind"] == "force_above" and outcome_of(events, f"{task}/approach") == "contact",
-               fired)
+        # Aligned with its bore, the rotor reaches the hole's mouth without a force.
+        expect(f"compressor: {task}'s guarded approach reaches the mouth of the bore",
+               len(fired) == 1 and outcome_of(events, f"{task}/approach") == "reached", fired)
     t0 = next(e["t"] for e in events if e["ev"] == "enter" and e["path"] == "insert_bigrotor/insert")
     t1 = next(e["t"] for e in events if e["ev"] == "exit" and e["path"] == "insert_bigrotor/insert")
     wrenches = [e["wrench"] for e in events if e["ev"] == "sample" and t0 < e["t"] < t1 and e["wrench"]]
