@@ -120,6 +120,7 @@ target_link_libraries(tcc_runtime_tests PRIVATE tcc::pipeline)
 add_test(NAME "runtime: end to end" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/runtime_test.py --tcc ${TCC_BIN} --root ${PROJECT_SOURCE_DIR})
 # Real meshes from ../shared/data annotated as a user would: check, compile, run, and mistakes.
 add_test(NAME "motion: the order whose transfers are feasible" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/transfer_orders_test.py --tcc ${TCC_BIN} --tcc-run $<TARGET_FILE:tcc-run>)
+add_test(NAME "runtime: truthful runs — success means assembled, the false successes fail" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/truthful_runs_test.py --tcc ${TCC_BIN} --tcc-run $<TARGET_FILE:tcc-run> --root ${PROJECT_SOURCE_DIR})
 add_test(NAME "assembly: real assemblies check, compile and run assembled" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/real_assemblies_test.py --tcc ${TCC_BIN} --tcc-run $<TARGET_FILE:tcc-run> --data ${PROJECT_SOURCE_DIR}/../shared/data)
 set_tests_properties("assembly: real assemblies check, compile and run assembled" PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME "runtime: test bundles are generated" COMMAND ${TCC_PY} ${CMAKE_CURRENT_SOURCE_DIR}/runtime/make_bundles.py --check)

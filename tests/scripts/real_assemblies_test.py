@@ -134,15 +134,6 @@ def through_everything(p, label, max_error=5e-4):
     return events
 
 
-def peak_force(events):
-    f = 0.0
-    for e in events:
-        w = e.get("wrench") or e.get("force")
-        if isinstance(w, list) and len(w) >= 3:
-            f = max(f, math.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2))
-    return f
-
-
 FACTORY_PEG = """\
 tcc: 1
 name: factory_round_peg
@@ -189,8 +180,11 @@ def factory_peg(root, data):
         expect("factory peg: the bundle's bore is a through hole, the peg's shaft a shaft",
                cyl.get("bore", {}).get("hole") is True and not cyl["bore"].get("blind")
                and not cyl.get("shaft", {}).get("hole"), cyl)
-        expect("factory peg: the insertion met the socket's wall (contact force > 0.5 N)",
-               peak_force(events) > 0.5, peak_force(events))
+        # Aligned in a 0.056 mm fit, the peg slides in without a force (the runner has no
+        # friction model of a fit yet); what counts is that it stops seated, not 7 mm past it.
+        goals = [e for e in events if e.get("ev") == "goal" and e.get("task") == "insert_peg"]
+        expect("factory peg: the task's post-condition holds (seated within 0.5 mm)",
+               goals and goals[-1].get("ok") is True and goals[-1].get("position_error", 1) < 5e-4, goals)
 
     # The mistakes, each a located diagnostic.
     text = FACTORY_PEG.format(**dict(good, start="100, 0, 0"))

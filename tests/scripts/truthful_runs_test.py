@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Truthful runs (spec/runtime.md "Goals"): a simulated run reports success only when the
+product is built. Every example runs to success with every part within 1 mm and 1 degree of its
+assembled pose; and the false successes of issue 14 now fail, with the measured error:
+- peg_in_hole with a force spike during the approach: the insertion ends in the air, the peg
+  rests on the hole's entry, 15 mm from its seat;
+- the airplane with the screw's hole given 170 mm above the real one: the screw falls into its
+  hole, the driver spins on nothing up there, and the screw is never tightened."""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+FAILURES = []
+EXAMPLES = ["airplane", "compressor", "cranfield", "kitting", "peg_in_hole"]
+
+
+def expect(name, cond, detail=""):
+    print(("ok   " if cond else "FAIL ") + name)
+    if not cond:
+        FAILURES.append(name)
+        if detail != "":
+            print("     " + str(detail)[:3000])
+
+
+def run(*args):
+    return subprocess.run(list(args), capture_output=True, text=True, timeout=300)
+
+
+def events(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [json.loads(line) for line in f if line.strip()]
+
+
+def simulate(tcc, tcc_run, project, out, *extra):
+    k = run(tcc, "compile", project, "-o", out, "-q")
+    if k.returncode != 0:
+        return k, []
+    trace = os.path.join(out, "trace.jsonl")
+    # The extra options first: --inject takes every value up to the next option.
+    r = run(tcc_run, "--sim", "--auto", "-q", *extra, "--trace", trace, os.path.join(out, "bundle.json"))
+    return r, events(trace)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tcc", required=True)
+    ap.add_argument("--tcc-run", required=True)
+    ap.add_argument("--root", required=True)
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in EXAMPLES:
+            project = os.path.join(a.root, "examples", name, "workflow.yaml")
+            r, ev = simulate(a.tcc, a.tcc_run, project, os.path.join(tmp, name))
+            end = [e for e in ev if e.get("ev") == "end"]
+            expect(f"{name}: runs to success", r.returncode == 0 and end and end[-1]["outcome"] == "success",
+                   (r.stdout[-1500:], r.stderr[-1500:]))
+            if not end:
+                continue
+            pos, ang = end[-1].get("assembly_error", {}), end[-1].get("assembly_angle_error", {})
+            worst = max(pos.values()) if pos else float("inf")
+            worst_angle = max(ang.values()) if ang else float("inf")
+            expect(f"{name}: every part within 1 mm and 1 deg of its assembled pose "
+                   f"(worst {worst * 1000:.3f} mm, {worst_angle:.3f} deg)",
+                   worst <= 1e-3 and worst_angle <= 1.0, (pos, ang))
+            goals = [g for g in ev if g.get("ev") == "goal"]
+            expect(f"{name}: every task post-condition that was measured holds",
+                   all(g.get("ok") for g in goals), [g for g in goals if not g.get("ok")])
+
+        # A force spike ends the guarded approach 15 mm above the hole; the insertion travels its
+        # length in the air and the peg, released, rests on the hole's entry.
+        project = os.path.join(a.root, "examples", "peg_in_hole", "workflow.yaml")
+        r, ev = simulate(a.tcc, a.tcc_run, project, os.path.join(tmp, "spike"),
+                         "--inject=force_spike@approach+0.5")
+        end = [e for e in ev if e.get("ev") == "end"]
+        goals = [g for g in ev if g.get("ev") == "goal" and g.get("task") == "insert_peg"]
+        expect("peg_in_hole with a force spike in the approach: the run fails (exit 1)",
+               r.returncode == 1 and end and end[-1]["outcome"] == "failure", (r.stdout[-800:], end))
+        expect("... on the post-condition, the peg 10 mm or more from its seat, not in the hole",
+               goals and goals[-1]["ok"] is False and goals[-1]["position_error"] > 0.01 and
+               "not seated" in goals[-1].get("reason", ""), goals)
+        expect("... and the end event says where the peg is",
+               end and end[-1]["assembly_error"].get("peg", 0) > 0.01, end[-1:] if end else end)
+
+        # The first screw's hole given 170 mm above the wing's hole.
+        air = os.path.join(tmp, "airplane_high")
+        shutil.copytree(os.path.join(a.root, "examples", "airplane"), air)
+        path = os.path.join(air, "workflow.yaml")
+        text = open(path).read()
+        text2 = text.replace("bind: {hole: wing.hole1,", "bind: {hole: high_hole,")
+        text2 = re.sub(r"(\n    away: .*\n)", r"\1    high_hole: {type: pose, value: {position: [0, 0, 216 mm]}}\n", text2)
+        expect("the airplane project is edited (hole binding, flow parameter)",
+               text2 != text and "high_hole: {type: pose" in text2)
+        open(path, "w").write(text2)
+        r, ev = simulate(a.tcc, a.tcc_run, path, os.path.join(air, "out"))
+        end = [e for e in ev if e.get("ev") == "end"]
+        drive = [e for e in ev if e.get("ev") == "exit" and e.get("path") == "screw_a/fasten/drive"]
+        goals = [g for g in ev if g.get("ev") == "goal" and g.get("task") == "screw_a/fasten"]
+        expect("airplane, screw hole taught 170 mm too high: the drive times out (nothing to drive)",
+               drive and drive[0]["outcome"] == "timeout", drive)
+        expect("... the fasten task fails its post-condition: the screw was not tightened",
+               goals and goals[-1]["ok"] is False and "not tightened" in goals[-1].get("reason", ""), goals)
+        expect("... and the run fails (exit 1)", r.returncode == 1 and end and end[-1]["outcome"] != "success",
+               (r.stdout[-800:], end[-1:] if end else end))
+    print(f"{len(FAILURES)} failure(s)")
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
