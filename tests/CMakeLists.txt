@@ -112,6 +112,7 @@ set_tests_properties("schema: examples validate" "cli: exit codes and help" PROP
 tcc_unit_test(runtime
   unit/runtime/bundle_test.cpp
   unit/runtime/bundle_roundtrip_test.cpp
+  unit/runtime/exits_test.cpp
   unit/runtime/semantics_test.cpp
   unit/runtime/sim_test.cpp
   unit/runtime/trace_test.cpp)

@@ -2,6 +2,7 @@
 // outermost observer that fires wins; implicit safety observers (collision, force limit,
 // sensor watchdog); fault injection; pause and single-step; exit handlers; sampling.
 #include <cmath>
+#include <csignal>
 
 #include "tcc/runtime/skills.h"
 #include "tcc/support/strings.h"
@@ -15,7 +16,32 @@ namespace {
 
 constexpr double kWatchdog = 0.005;  // s without force/torque data before a moving state aborts
 
+std::string SignalName(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  if (signal == SIGHUP) return "SIGHUP";
+  return "signal " + std::to_string(signal);
+}
+
+std::string CallText(const Call& call) {
+  std::string text = call.call;
+  for (const auto& [k, v] : call.args) text += " " + k + "=" + v.text;
+  return text;
+}
+
 }  // namespace
+
+std::string Executor::InterruptReason() const {
+  int signal = options_.interrupt ? options_.interrupt->load(std::memory_order_relaxed) : 0;
+  return signal == 0 ? "" : "interrupted by " + SignalName(signal);
+}
+
+void Executor::Pace() {
+  if (options_.pace && options_.pace_every > 0 &&
+      cycle_ % static_cast<size_t>(options_.pace_every) == 0) {
+    options_.pace(now());
+  }
+}
 
 const std::string& Executor::innermost_path() const {
   static const std::string kNone;
@@ -24,7 +50,13 @@ const std::string& Executor::innermost_path() const {
 
 Answer Executor::Ask(Question q) {
   q.time = now();
-  Answer a = op_.Ask(q);
+  // An interrupt ends the run at a question too (the terminal's read is cut short by it).
+  Answer a;
+  if (InterruptReason().empty()) a = op_.Ask(q);
+  if (std::string why = InterruptReason(); !why.empty()) {
+    a.error = why;
+    return a;
+  }
   if (a.error.empty() && q.kind != Question::Kind::kTeach &&
       std::find(q.choices.begin(), q.choices.end(), a.choice) == q.choices.end()) {
     a.error = "answer " + Quote(a.choice) + " is not one of " + Join(q.choices, ", ");
@@ -37,13 +69,20 @@ bool Executor::Tick(Outcome* abort) {
     *abort = *pending_abort_;
     return false;
   }
+  if (std::string why = InterruptReason(); !why.empty()) {
+    *abort = AbortRun(why);
+    pending_abort_ = *abort;
+    return false;
+  }
   if (now() > options_.max_time) {
     *abort = AbortRun("the run-time limit of " + FormatDouble(options_.max_time) +
                       " s (--max-time) was reached");
     pending_abort_ = *abort;
     return false;
   }
-  if (++cycle_ % 10 == 0 && op_.PauseRequested(now(), innermost_path())) {
+  ++cycle_;
+  Pace();
+  if (cycle_ % 10 == 0 && op_.PauseRequested(now(), innermost_path())) {
     if (!HandlePause(innermost_path(), abort)) {
       pending_abort_ = *abort;
       return false;
@@ -112,6 +151,7 @@ void Executor::Sample(bool always) {
 
 void Executor::StepOnce() {
   ++cycle_;
+  Pace();
   backend_.Step();
   Sample();
 }
@@ -317,15 +357,23 @@ std::optional<Outcome> Executor::FireInjections() {
   return std::nullopt;
 }
 
-void Executor::ExitHandler(const State* s, const std::string& path) {
+std::string Executor::ExitHandler(const State* s, const std::string& path) {
   Emit(Event(now(), "exit_handler").Text("path", path));
   backend_.BeginStop();
   size_t guard = 0;
   while (!backend_.stopped() && guard++ < 1000000) StepOnce();
   backend_.ClearFaults();
-  if (s) {
-    for (const Call& c : s->exit_calls) RunCall(c, path);
+  if (!s) return "";
+  // Every exit call runs, also after one failed: each brings the cell nearer a safe state.
+  std::string failed;
+  for (const Call& c : s->exit_calls) {
+    std::string result = RunCall(c, path, true);
+    if (result == "done") continue;
+    std::string why = "the exit call " + CallText(c) + " of " + path + " failed (" + result + ")";
+    Emit(Event(now(), "error").Text("path", path).Text("message", why));
+    if (failed.empty()) failed = why;
   }
+  return failed;
 }
 
 }  // namespace tcc::runtime

@@ -16,6 +16,8 @@ namespace {
 
 using model::Value;
 
+constexpr double kMaxExitCall = 60;  // s: an exit handler's call that runs longer fails
+
 }  // namespace
 
 Executor::Executor(const Bundle& bundle, const RunOptions& options, Backend& backend, Operator& op,
@@ -286,7 +288,7 @@ long Executor::TaskHand() {
                                                 : static_cast<long>(v->AsNumber().value_or(0));
 }
 
-std::string Executor::RunCall(const Call& call, const std::string& path) {
+std::string Executor::RunCall(const Call& call, const std::string& path, bool exit_handler) {
   Activity a;
   a.path = path;
   a.task = task_ ? task_->name : "";
@@ -306,9 +308,17 @@ std::string Executor::RunCall(const Call& call, const std::string& path) {
   BeginResult begun = backend_.Begin(a);
   // The call event's `result`: the outcome, "error: <why>" when it did not start, or "interrupted".
   std::string result = begun.started() ? "" : "error: " + begun.error;
-  while (begun.started()) {
-    Outcome abort;
-    if (!Tick(&abort)) {
+  // An exit handler's call is bounded by its own duration, and by this guard.
+  const size_t max_cycles = static_cast<size_t>(kMaxExitCall / backend_.dt());
+  for (size_t cycles = 0; begun.started(); ++cycles) {
+    if (exit_handler) {
+      if (cycles >= max_cycles) {
+        result = "error: it did not end within " + FormatDouble(kMaxExitCall) + " s";
+        break;
+      }
+      ++cycle_;
+      Pace();
+    } else if (Outcome abort; !Tick(&abort)) {
       pending_abort_ = abort;
       result = "interrupted";
       break;
@@ -323,6 +333,7 @@ std::string Executor::RunCall(const Call& call, const std::string& path) {
   backend_.BeginStop();
   Event e(now(), "call");
   e.Text("call", call.call).Text("path", path).Text("result", result);
+  if (exit_handler) e.Flag("exit_handler", true);
   e.json["args"] = JsonObject(args);
   Emit(e);
   return result;

@@ -59,7 +59,10 @@ class Executor {
   Outcome RunDialog(const State& s, const std::string& path, const std::string& question);
   bool FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent,
                         Outcome* failed);
-  std::string RunCall(const Call& call, const std::string& path);
+  /// Runs a transition's or (exit_handler) an exit handler's call; its result: "done", the
+  /// activity's other outcome, "error: <why>" or "interrupted". An exit handler's call is not
+  /// interrupted: it runs to its end, during an abort of the run too.
+  std::string RunCall(const Call& call, const std::string& path, bool exit_handler = false);
   /// The task's `hand` parameter (which arm), 0 when it has none.
   long TaskHand();
   bool EvaluateConfig(const State& s, const Config* overrides,
@@ -77,10 +80,16 @@ class Executor {
   std::optional<Outcome> FireInjections();
   void ArmInjections(const std::string& path);
   void DisarmInjections();
-  bool Tick(Outcome* abort);  // limits and pause requests; false when the run must abort
+  /// Before a control cycle: an interrupt, the run-time limit, pause requests, pacing; false
+  /// when the run must abort.
+  bool Tick(Outcome* abort);
+  void Pace();                          // RunOptions::pace, every pace_every cycles
+  std::string InterruptReason() const;  // "interrupted by SIGINT", "" while none
   bool HandlePause(const std::string& path, Outcome* abort);
   bool AskStep(const State& s, const std::string& path, Outcome* abort);
-  void ExitHandler(const State* s, const std::string& path);
+  /// Stops the motion, ends force mode, runs the state's exit calls (all of them, to their
+  /// end); why the first failing exit call failed, "" when none did.
+  std::string ExitHandler(const State* s, const std::string& path);
   void StepOnce();
   void Sample(bool always = false);
   Answer Ask(Question q);

@@ -120,10 +120,21 @@ Outcome Executor::RunBlockOnce(const State& s, const std::string& path, const Co
   } else if (o.preempt_level >= 0) {
     o.name = kPreempted;
   }
-  ExitHandler(&s, path);
+  std::string exit_failed = ExitHandler(&s, path);
   DisarmInjections();
   levels_.pop_back();
-  if (!o.abort_run && o.preempt_level < 0 && !IsReserved(o.name)) {
+  if (!exit_failed.empty()) {
+    // A failed exit call leaves the cell in doubt: the state ends on aborted, however its
+    // activity ended (an enclosing preemption stops here); an aborted run stays aborted.
+    if (o.abort_run) {
+      o.reason += "; then " + exit_failed;
+    } else {
+      o.name = kAborted;
+      o.reason = exit_failed;
+      o.preempt_level = -1;
+      o.observer_event.clear();
+    }
+  } else if (!o.abort_run && o.preempt_level < 0 && !IsReserved(o.name)) {
     if (std::optional<Outcome> failed = CheckConditions(s.postconditions, &o, path)) o = *failed;
   }
   Event exit(now(), "exit");

@@ -258,7 +258,12 @@ StepResult SimBackend::Step() {
   UpdateSensors(t);
   if (act_done_ || mode_ == Mode::kStop || mode_ == Mode::kIdle) return StepResult::Running();
   StepResult result = Completion(t);
-  if (!result.running()) act_done_ = true;
+  if (!result.running()) {
+    act_done_ = true;
+    // A gripper action that ended in this cycle changed what is held: the sensors say so now,
+    // not a cycle later (an exit call may be the run's last action).
+    s_.holding = held_ >= 0 ? bundle_.parts[held_].name : "";
+  }
   return result;
 }
 

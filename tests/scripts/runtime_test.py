@@ -10,6 +10,7 @@ import glob
 import json
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
@@ -146,6 +147,139 @@ def test_faults(run_tool, root, tmp):
                    calls and calls[0]["result"] == "failed" and end["outcome"] == "aborted", calls[:1] + [end])
 
 
+def released_bundle(root, tmp):
+    """The compressor with the small rotor's release in the insertion's exit handler (not in the
+    transition out of it): however the insertion ends, the gripper lets go."""
+    folder = os.path.join(tmp, "released")
+    shutil.copytree(os.path.join(root, "tests/runtime/bundles/compressor"), folder)
+    path = os.path.join(folder, "bundle.json")
+    b = json.load(open(path))
+    task = next(t for t in b["tasks"] if t["name"] == "insert_littlerotor")
+    insert = next(s for s in task["fsm"]["states"] if s["name"] == "insert")
+    insert["exit"] = [{"call": "gripper", "args": {"action": "open"}}]
+    for t in task["fsm"]["transitions"]:
+        if t["from"] == "insert":
+            t.pop("calls", None)
+    with open(path, "w") as f:
+        json.dump(b, f, indent=1, sort_keys=True)
+    return path
+
+
+def test_exit_calls(run_tool, root, tmp):
+    """Aborts and faults run the exit calls to their end (not skipped as interrupted); a failing
+    exit call ends the run on aborted."""
+    b = released_bundle(root, tmp)
+    insert = "insert_littlerotor/insert"
+    trace = os.path.join(tmp, "released.jsonl")
+    p = run(run_tool, b, "--sim", "--auto", "--trace", trace)
+    events = read_trace(trace)
+    exit_calls = [e for e in events if e["ev"] == "call" and e.get("exit_handler")]
+    expect("exit calls: a run with an exit call succeeds, the call done",
+           p.returncode == 0 and [e["result"] for e in exit_calls] == ["done"] and events[-1]["outcome"] == "success",
+           p.stdout[-800:] + p.stderr)
+    entered = next(e["t"] for e in events if e["ev"] == "enter" and e["path"] == insert)
+    answers = os.path.join(tmp, "pause_abort.yaml")
+    with open(answers, "w") as f:
+        f.write(f"pauses: [{{at: {entered + 1:.3f} s}}]\nsteps: [abort]\n")
+    cases = [("an abort from a pause", ["--answers", answers], "aborted by the user while paused"),
+             ("--max-time", ["--auto", "--max-time", f"{entered + 1:.3f}"], "--max-time"),
+             ("an injected user abort", ["--auto", "--inject", f"user_abort@{insert}+1"], "user abort")]
+    for name, args, reason in cases:
+        trace = os.path.join(tmp, "released_abort.jsonl")
+        p = run(run_tool, b, "--sim", "--trace", trace, *args)
+        events = read_trace(trace)
+        end = events[-1]
+        calls = [e for e in events if e["ev"] == "call" and e.get("exit_handler") and e["path"] == insert]
+        handler = [e["t"] for e in events if e["ev"] == "exit_handler" and e["path"] == insert]
+        expect(f"exit calls: {name} runs the exit call gripper open to its end (exit 1)",
+               p.returncode == 1 and len(calls) == 1 and calls[0]["result"] == "done" and handler
+               and calls[0]["t"] - handler[0] >= 0.249 and outcome_of(events, insert) == "aborted",
+               (calls, p.stdout[-600:], p.stderr))
+        expect(f"exit calls: after {name} the end shows the gripper open, nothing held, at rest",
+               end["ev"] == "end" and end["outcome"] == "aborted" and reason in end.get("reason", "")
+               and end["robot"]["gripper"] == "open" and end["robot"]["holding"] == ""
+               and end["robot"]["moving"] is False and end["robot"]["force_mode"] is False, end)
+    trace = os.path.join(tmp, "released_fail.jsonl")
+    p = run(run_tool, b, "--sim", "--auto", "--trace", trace, "--inject", f"gripper_fail@{insert}")
+    events = read_trace(trace)
+    end = events[-1]
+    errors = [e for e in events if e["ev"] == "error" and e.get("path") == insert]
+    observed = [e["event"] for e in events if e["ev"] == "observer" and e.get("path") == insert]
+    expect("exit calls: a failing exit call (gripper_fail) ends the run on aborted, exit 1, though the insertion worked",
+           p.returncode == 1 and observed == ["inserted"] and outcome_of(events, insert) == "aborted"
+           and end["outcome"] == "aborted" and "exit call gripper action=open" in end.get("reason", "")
+           and len(errors) == 1 and end["robot"]["holding"] == "small_rotor",
+           (observed, errors, end, p.stderr))
+
+
+def interrupted_run(run_tool, bundle, trace, sig, after):
+    """Starts tcc-run --realtime, sends \p sig after \p after s; (exit code, events, s waited)."""
+    env = dict(os.environ, NO_COLOR="1", LC_ALL="C")
+    start = time.monotonic()
+    proc = subprocess.Popen([run_tool, bundle, "--sim", "--auto", "--realtime", "--trace", trace],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, env=env, text=True)
+    time.sleep(after)
+    proc.send_signal(sig)
+    try:
+        out, err = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        out, err = proc.communicate()
+    return proc.returncode, read_trace(trace) if os.path.exists(trace) else [], time.monotonic() - start, out + err
+
+
+def test_interrupts(tcc, run_tool, root, tmp):
+    """SIGINT and SIGTERM abort in order: exit handlers, the end event, exit 130 / 143."""
+    out = os.path.join(tmp, "compressor_example")
+    p = subprocess.run([tcc, "compile", "--color=never", "-o", out, os.path.join(root, "examples/compressor/workflow.yaml")],
+                       capture_output=True, text=True)
+    expect("interrupts: examples/compressor compiles", p.returncode == 0, p.stderr)
+    for sig, code, bundle in ((signal.SIGINT, 130, out),
+                              (signal.SIGTERM, 143, os.path.join(root, "tests/runtime/bundles/compressor/bundle.json"))):
+        name = signal.Signals(sig).name
+        trace = os.path.join(tmp, f"interrupt_{name}.jsonl")
+        rc, events, waited, text = interrupted_run(run_tool, bundle, trace, sig, 1.0)
+        end = events[-1] if events else {}
+        expect(f"interrupts: {name} ends tcc-run --realtime with exit {code} and an end event",
+               rc == code and end.get("ev") == "end" and end.get("outcome") == "aborted"
+               and f"interrupted by {name}" in end.get("reason", ""), (rc, end, text[-600:]))
+        # Every level the signal aborted ran its exit handler after the signal, before its exit.
+        aborted = [i for i, e in enumerate(events) if e["ev"] == "exit" and name in e.get("reason", "")]
+        handled = all(any(events[j]["ev"] == "exit_handler" and events[j]["path"] == events[i]["path"]
+                          for j in range(i - 1, -1, -1) if events[j]["ev"] not in ("sample", "call"))
+                      for i in aborted)
+        balanced, why = exits_balanced(events)
+        task_handler = any(e["ev"] == "exit_handler" and "/" not in e["path"] for e in events[aborted[0]:]) if aborted else False
+        expect(f"interrupts: after {name} every running level ran its exit handler, innermost first",
+               aborted and handled and balanced and task_handler and end["robot"]["moving"] is False
+               and end["robot"]["force_mode"] is False, (why, [e for e in events if e["ev"] != "sample"][-8:]))
+        # Paced: the simulation did not run ahead of the wall clock.
+        expect(f"interrupts: with --realtime the run was interrupted at a simulated time within the wall time",
+               end and end["t"] < waited + 1.0, (end.get("t"), waited))
+
+
+def test_realtime(run_tool, root):
+    b = os.path.join(root, "tests/runtime/bundles/rules/sequence.json")
+    timings = {}
+    for name, args in (("plain", []), ("realtime", ["--realtime"]), ("speed 4", ["--realtime", "--speed", "4"])):
+        start = time.monotonic()
+        p = run(run_tool, b, "--sim", "--auto", "-q", *args)
+        timings[name] = (time.monotonic() - start, p)
+    sim = 1.959  # the bundle's simulated run time
+    plain, realtime, fast = timings["plain"], timings["realtime"], timings["speed 4"]
+    expect("--realtime: the run takes at least its simulated time on the wall clock",
+           realtime[1].returncode == 0 and realtime[0] >= 0.8 * sim and f"{sim:.3f}" in realtime[1].stdout,
+           (realtime[0], realtime[1].stdout))
+    expect("--realtime --speed 4: at least a quarter of it", fast[1].returncode == 0 and fast[0] >= 0.8 * sim / 4, fast[0])
+    expect("without --realtime the simulation runs faster than the wall clock",
+           plain[1].returncode == 0 and plain[0] < sim and f"{sim:.3f}" in plain[1].stdout, (plain[0], plain[1].stdout))
+    for name, args in (("--speed without --realtime", ["--sim", "--speed", "2"]),
+                       ("--speed 0", ["--sim", "--realtime", "--speed", "0"]),
+                       ("--realtime with --robot", ["--robot", "ur://127.0.0.1:1", "--realtime"])):
+        p = run(run_tool, b, *args)
+        expect(f"usage: {name} exits 2", p.returncode == 2, p.stdout[-300:] + p.stderr)
+
+
 def test_replay(run_tool, tmp, trace, live_stdout):
     p = run(run_tool, "--replay", trace, "--plot", os.path.join(tmp, "replay.svg"))
     expect("--replay prints the run as it was printed live", p.returncode == 0 and p.stdout == live_stdout,
@@ -198,7 +332,8 @@ def test_usage(run_tool, root):
     b = os.path.join(root, "tests/runtime/bundles/compressor/bundle.json")
     p = run(run_tool, "--help")
     expect("--help documents backends, faults, files, exit codes and that no robot is reachable",
-           p.returncode == 0 and all(s in p.stdout for s in ("--sim", "--robot", "sensor_dropout", "--answers", "Exit codes", "No robot")),
+           p.returncode == 0 and all(s in p.stdout for s in ("--sim", "--robot", "sensor_dropout", "--answers", "Exit codes", "No robot",
+                                                             "--realtime", "SIGINT", "130")),
            p.stdout)
     cases = [
         ("no backend", [b]),
@@ -360,6 +495,9 @@ def main():
         bundles = test_bundles(run_tool, root, tmp)
         trace, stdout = test_compressor(run_tool, root, tmp)
         test_faults(run_tool, root, tmp)
+        test_exit_calls(run_tool, root, tmp)
+        test_interrupts(tcc, run_tool, root, tmp)
+        test_realtime(run_tool, root)
         test_replay(run_tool, tmp, trace, stdout)
         test_teach(run_tool, root, tmp)
         test_usage(run_tool, root)

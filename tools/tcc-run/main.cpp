@@ -45,12 +45,23 @@ constexpr const char* kFooter =
     "  gripper_fail    the next gripper action fails (a gripper state ends on failed; a gripper\n"
     "                  call in a transition ends the state on aborted)\n"
     "  user_abort      the user aborts the run: every level ends on aborted, inside-out\n"
+    "Exit handlers run after every fault and every abort, innermost first: the motion stops,\n"
+    "force mode ends, and the state's exit calls run to their end. A failing exit call ends its\n"
+    "state on aborted, whatever its activity did.\n"
+    "\nInterrupts: SIGINT (Ctrl-C) and SIGTERM abort the run in order: the exit handlers run, the\n"
+    "end event says \"interrupted by SIGINT\", and tcc-run exits 130 (SIGTERM: 143). A second\n"
+    "signal ends tcc-run at once, without the rest of the exit handlers and without the end.\n"
+    "\nTime: --sim runs as fast as it can; --realtime sleeps so that the simulated clock never "
+    "runs\n"
+    "ahead of the wall clock (--speed 2: twice as fast), so that pausing and single-stepping can\n"
+    "be followed; after a pause it goes on at that pace. --max-time bounds the simulated time.\n"
     "\nFiles: --answers and --world are YAML (spec/runtime.md); --trace writes JSON lines, one "
     "event\n"
     "per line, flushed per line; --taught writes the taught values as YAML to merge into the\n"
     "workflow's tasks.<task>.params; --plot writes a force/time SVG like seed 001 Fig. 7.\n"
     "\nExit codes: 0 the workflow succeeded, 1 a task failed or the run was aborted (or the robot\n"
-    "could not be reached), 2 a bad bundle, a bad input file or a usage error.\n"
+    "could not be reached), 2 a bad bundle, a bad input file or a usage error, 130 / 143 the run\n"
+    "was interrupted by SIGINT / SIGTERM (128 + the signal).\n"
     "With --replay, the exit code is the recorded run's (1 also for a trace without its end).\n";
 
 }  // namespace
@@ -72,6 +83,12 @@ int main(int argc, char** argv) {
   app.add_flag("--auto", o.auto_answer, "answer every question automatically");
   app.add_option("--answers", o.answers, "answers to questions and pause requests (YAML)");
   app.add_flag("--step", o.step, "single-step: pause before every state");
+  CLI::Option* realtime = app.add_flag(
+      "--realtime", o.realtime, "--sim: keep the simulation to the wall clock (to pause, step)");
+  app.add_option(
+         "--speed", o.speed,
+         "--realtime: simulated seconds per wall-clock second (default 1; 0.5 is half speed)")
+      ->needs(realtime);
   app.add_flag("--teach", o.teach,
                "teach-in: ask for parameters marked teach where they are needed");
   app.add_option("--taught", o.taught,

@@ -2,11 +2,15 @@
 // taught values and the plot, and turn the outcome into an exit code.
 #include "run_command.h"
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include <unistd.h>
 
@@ -25,6 +29,53 @@
 namespace tcc::tool {
 
 namespace {
+
+// SIGINT and SIGTERM ask the run for an orderly abort (RunOptions::interrupt): the exit
+// handlers run and the end event is written. A second signal ends tcc-run at once.
+std::atomic<int> g_interrupt{0};
+
+extern "C" void OnInterrupt(int signal) {
+  int none = 0;
+  if (g_interrupt.compare_exchange_strong(none, signal)) return;
+  std::signal(signal, SIG_DFL);  // async-signal-safe, as raise() is
+  std::raise(signal);
+}
+
+void HandleInterrupts(bool on) {
+  struct sigaction sa = {};
+  sa.sa_handler = on ? OnInterrupt : SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a prompt's read returns, and the run aborts there
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// --realtime: sleeps so that the simulated clock never runs ahead of the wall clock (times
+// the speed). After a stall (a question, a pause, a slow stretch) it goes on from there at
+// the paced speed instead of catching up at full speed.
+class Pacer {
+ public:
+  explicit Pacer(double speed) : speed_(speed) {}
+  void operator()(double sim_time) {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point now = Clock::now();
+    const auto since_origin = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(sim_time / speed_));
+    if (!started_ || now > origin_ + since_origin + kSlack) {
+      origin_ = now - since_origin;
+      started_ = true;
+      return;
+    }
+    std::this_thread::sleep_until(origin_ + since_origin);
+  }
+
+ private:
+  // How far behind the wall clock the simulation may fall before the pacer starts again.
+  static constexpr std::chrono::milliseconds kSlack{200};
+  double speed_;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point origin_;
+};
 
 void PrintDiagnostics(const RunOptions& o, const DiagnosticEngine& diags,
                       const SourceManager& sources) {
@@ -124,7 +175,11 @@ int RunCommand(const RunOptions& o) {
         "--teach, --step, --inject and --world need --sim: the robot runs the compiled program by "
         "itself");
   }
+  if (!o.robot.empty() && o.realtime) {
+    return Usage("--realtime needs --sim: the robot keeps its own time");
+  }
   if (!(o.max_time > 0)) return Usage("--max-time must be positive");
+  if (!(o.speed > 0)) return Usage("--speed must be positive");
   runtime::UrTarget target;
   if (!o.robot.empty()) {
     std::string error = runtime::ParseUrUrl(o.robot, &target);
@@ -205,7 +260,11 @@ int RunCommand(const RunOptions& o) {
   ro.step = o.step;
   ro.max_time = o.max_time;
   ro.injections = injections;
+  ro.interrupt = &g_interrupt;
+  if (o.realtime) ro.pace = Pacer(o.speed);
+  HandleInterrupts(true);
   runtime::RunResult result = runtime::Execute(bundle, ro, *backend, op, sinks);
+  HandleInterrupts(false);
   for (const std::string& w : result.warnings) std::cerr << "tcc-run: warning: " << w << "\n";
   if (o.verbose && o.sim) {
     runtime::SimStats stats = runtime::GetSimStats(*backend);
@@ -214,6 +273,8 @@ int RunCommand(const RunOptions& o) {
               << " exact penetration tests)\n";
   }
   int code = result.success ? kExitOk : kExitFailed;
+  // Interrupted: 128 + the signal, as a shell reports a process the signal ended.
+  if (int signal = g_interrupt.load(); signal != 0 && !result.success) code = 128 + signal;
   if (trace && trace->failed()) {
     std::cerr << "tcc-run: error: writing the trace " << Quote(o.trace) << " failed\n";
     code = kExitFailed;

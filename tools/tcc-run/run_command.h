@@ -14,6 +14,8 @@ struct RunOptions {
   bool sim = false, check = false;
   std::string robot, replay;
   bool auto_answer = false, step = false, teach = false;
+  bool realtime = false;  // keep the simulation to the wall clock
+  double speed = 1;       // --realtime: simulated seconds per wall-clock second
   std::string answers, taught, world, trace, plot, plot_task;
   uint64_t seed = 1;
   std::vector<std::string> inject;

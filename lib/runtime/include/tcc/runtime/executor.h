@@ -4,6 +4,8 @@
 // nested blocks preempt inside-out, errors end states on `aborted`.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,16 @@ struct RunOptions {
   int sample_every = 10;   // cycles between pose/wrench samples (100 Hz at 1 kHz)
   size_t max_state_entries = 1000000;
   std::vector<Injection> injections;
+  /// An orderly abort requested from outside the run: when it holds a signal number (set
+  /// asynchronously, by the tool's SIGINT/SIGTERM handler; the library installs none), the run
+  /// aborts at the next control cycle or question, "interrupted by SIGINT", exit handlers and
+  /// all. Not checked inside exit handlers, which run to their end.
+  const std::atomic<int>* interrupt = nullptr;
+  /// Pacing (--realtime): called every `pace_every` control cycles with the simulated time, and
+  /// may sleep there so that the simulation keeps to the wall clock. The library itself never
+  /// sleeps, so a run without it is as fast as it can be and deterministic.
+  std::function<void(double sim_time)> pace;
+  int pace_every = 10;
 };
 
 struct TaughtValue {
