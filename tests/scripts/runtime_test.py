@@ -218,6 +218,9 @@ def interrupted_run(run_tool, bundle, trace, sig, after):
     start = time.monotonic()
     proc = subprocess.Popen([run_tool, bundle, "--sim", "--auto", "--realtime", "--trace", trace],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, env=env, text=True)
+    # The handlers are installed before the run's first event: wait for it, then a while more.
+    while time.monotonic() - start < 30 and proc.poll() is None and not (os.path.exists(trace) and os.path.getsize(trace)):
+        time.sleep(0.01)
     time.sleep(after)
     proc.send_signal(sig)
     try:

@@ -315,3 +315,32 @@ TEST_CASE("exits: pacing is called every pace_every cycles and does not change t
   }
   CHECK(times.back() >= paced->Of("end").front()->t - 0.0101);
 }
+
+TEST_CASE("exits: an abort at a step prompt runs the enclosing blocks' exit calls",
+          "[runtime][exits]") {
+  RunOptions o;
+  o.step = true;
+  auto run =
+      RunBundle("rules/nested.json", o, "steps: [step, step, abort]\n", false, "", [](Bundle& b) {
+        for (const char* path : {"t/outer", "t/outer/middle"}) {
+          State* s = FindPath(b, path);
+          REQUIRE(s);
+          s->exit_calls = {Gripper("close")};
+        }
+      });
+  REQUIRE(run->loaded);
+  CHECK(run->result.outcome == "aborted");
+  CHECK(run->result.reason == "aborted by the user before t/outer/middle/slow");
+  CHECK(run->Of("enter", "t/outer/middle/slow").empty());
+  std::vector<std::string> lines = run->Lines({"exit_handler", "call", "exit"});
+  std::vector<std::string> expected = {"exit_handler t/outer/middle",
+                                       "call t/outer/middle",
+                                       "exit t/outer/middle aborted",
+                                       "exit_handler t/outer",
+                                       "call t/outer",
+                                       "exit t/outer aborted",
+                                       "exit_handler t"};
+  CHECK(lines == expected);
+  for (const Event* c : run->Of("call")) CHECK(c->Get("result") == "done");
+  CHECK(EndRobot(*run).find("\"gripper\":\"closed\"") != std::string::npos);
+}
