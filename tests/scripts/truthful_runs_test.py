@@ -44,8 +44,8 @@ def simulate(tcc, tcc_run, project, out, *extra):
     if k.returncode != 0:
         return k, []
     trace = os.path.join(out, "trace.jsonl")
-    # The extra options first: --inject takes every value up to the next option.
-    r = run(tcc_run, "--sim", "--auto", "-q", *extra, "--trace", trace, os.path.join(out, "bundle.json"))
+    # The bundle right after --inject's value, as a user writes it (--inject takes one value).
+    r = run(tcc_run, "--sim", "--auto", "-q", "--trace", trace, *extra, os.path.join(out, "bundle.json"))
     return r, events(trace)
 
 
@@ -78,7 +78,7 @@ def main():
         # length in the air and the peg, released, rests on the hole's entry.
         project = os.path.join(a.root, "examples", "peg_in_hole", "workflow.yaml")
         r, ev = simulate(a.tcc, a.tcc_run, project, os.path.join(tmp, "spike"),
-                         "--inject=force_spike@approach+0.5")
+                         "--inject", "force_spike@approach+0.5")
         end = [e for e in ev if e.get("ev") == "end"]
         goals = [g for g in ev if g.get("ev") == "goal" and g.get("task") == "insert_peg"]
         expect("peg_in_hole with a force spike in the approach: the run fails (exit 1)",

@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
                  "write the taught values to FILE (YAML, merges into the workflow)");
   app.add_option("--world", o.world, "where the parts really are (YAML: parts: {<name>: {pose}})");
   app.add_option("--seed", o.seed, "seed of the simulation's noise (default 1)");
-  app.add_option("--inject", o.inject, "inject a fault: KIND@STATE[+SECONDS] (repeatable)");
+  // One value per occurrence, so that the bundle after it is not taken for a second fault.
+  app.add_option("--inject", o.inject, "inject a fault: KIND@STATE[+SECONDS] (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--trace", o.trace, "write every event as JSON lines to FILE");
   app.add_option("--plot", o.plot, "write a force/time SVG plot to FILE");
   app.add_option("--plot-task", o.plot_task, "plot only this task's time span");
