@@ -108,15 +108,24 @@ const char* kLibrary =
   def tcc_insert(frame, f, dither, freq, depth, timeout):
     # events: inserted, timeout, force_exceeded. Force set-point along the task frame's z,
     # compliant in x and y, dither torques about x and y (seed 001).
+    # inserted: seated (within 1 mm of depth, the force within 5% of f for 0.1 s), or
+    # 0.5 mm past depth with nothing stopping the part (a through hole).
     zero_ftsensor()
     start = get_actual_tcp_pose()
     t = 0
     r = 1
+    seated = 0
     while t < timeout:
       tx = dither * sin(6.283185307 * freq * t)
       ty = dither * cos(6.283185307 * freq * t)
       force_mode(frame, [1, 1, 1, 1, 1, 0], [0, 0, f, tx, ty, 0], 2, [0.005, 0.005, 0.05, 0.1, 0.1, 0.1])
-      if point_dist(get_actual_tcp_pose(), start) >= depth:
+      d = point_dist(get_actual_tcp_pose(), start)
+      if d >= depth - 0.001 and force() >= 0.95 * norm(f):
+        seated = seated + get_steptime()
+      else:
+        seated = 0
+      end
+      if seated >= 0.1 or (d >= depth + 0.0005 and force() < 0.95 * norm(f)):
         r = 0
         break
       end

@@ -204,7 +204,7 @@ struct ContactModel::Impl {
 
   // Adds one analytic pair's forces; `sign` is -1 when the moving body holds the hole.
   void AddMating(const MatingResult& m, int other, int pair, double sign, const Vec3& velocity,
-                 const Vec3& ref, double dt, ContactResult* out) {
+                 const Vec3& ref, double dt, const Vec3& applied_torque, ContactResult* out) {
     double normal_sum = 0;
     for (const ContactPoint& p : m.points) {
       long key = (static_cast<long>(other) << 20) | (pair << 8) | p.id;
@@ -217,10 +217,27 @@ struct ContactModel::Impl {
       out->stiffness += params.stiffness * p.normal * p.normal.transpose();
       if ((p.id % 10) == 1 || p.id == 20 || p.id == 21) normal_sum += f;
     }
+    // The tool's torque across the axis (the dither) tilts the peg until the walls stop it;
+    // beyond the compliance's share the walls take it as a couple: N at each end of the
+    // engaged length. Short engagements press hardest: the entry spike of an insertion.
+    const Vec3 across = applied_torque - applied_torque.dot(m.axis) * m.axis;
+    if (m.engaged > 0 && m.clearance > 0 && across.norm() > 0) {
+      const double compliance = params.tool_rotational_stiffness * 2 * m.clearance / m.engaged;
+      const double taken = std::max(0.0, across.norm() - compliance);
+      if (taken > 0) {
+        normal_sum += 2 * taken / m.engaged;
+        out->wall_torque += across * (taken / across.norm());
+        out->torque -= across * (taken / across.norm());  // the walls push back on the peg
+        out->touching = true;
+      }
+    }
     double drag = params.friction * normal_sum;
     if (drag > 0) {
       double v_axial = sign * velocity.dot(m.axis);  // the peg's velocity along the hole axis
-      out->force += -sign * drag * std::tanh(v_axial / params.slip_velocity) * m.axis;
+      const double u = std::tanh(v_axial / params.slip_velocity);
+      out->force += -sign * drag * u * m.axis;
+      out->friction_slope +=
+          (drag / params.slip_velocity) * (1 - u * u) * m.axis * m.axis.transpose();
       out->touching = true;
     }
     out->mated = true;
@@ -235,7 +252,7 @@ struct ContactModel::Impl {
   };
 
   bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt,
-                ContactResult* out, std::vector<Bore>* bores) {
+                const Vec3& applied_torque, ContactResult* out, std::vector<Bore>* bores) {
     bool any = false;
     int pair = 0;
     for (const CylinderGeom& a : bodies[moving].cylinders) {
@@ -246,11 +263,15 @@ struct ContactModel::Impl {
                                 : MateCylinders(a, poses[moving], b, poses[j], params);
         if (!m.active) continue;
         any = true;
-        AddMating(m, j, pair, a.hole ? -1.0 : 1.0, velocity, ref, dt, out);
+        AddMating(m, j, pair, a.hole ? -1.0 : 1.0, velocity, ref, dt, applied_torque, out);
         const CylinderGeom& h = a.hole ? a : b;
-        constexpr double kSlack = 1e-4;  // m: the meshes' facets around the true surfaces
+        // Radially the bore's own surface (the meshes' facets lie within 0.1 mm of it), so that
+        // a collar or a head resting on the entry face is the meshes'; along the axis the
+        // capture margin, deeper than any contact's penetration at the bottom.
+        constexpr double kFacets = 1e-4;
         bores->push_back(Bore{(a.hole ? poses[moving] : poses[j]) * h.frame,
-                              h.radius + h.chamfer + kSlack, h.z0 - kSlack, h.z1 + kSlack});
+                              h.radius + h.chamfer + kFacets, h.z0 - params.capture_margin,
+                              h.z1 + params.capture_margin});
       }
     }
     return any;
@@ -354,7 +375,8 @@ void ContactModel::ResetHistory() {
   impl_->next_depth.clear();
 }
 
-ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt) {
+ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
+                                    const Vec3& applied_torque) {
   Impl& m = *impl_;
   ContactResult out;
   const Aabb box = Transformed(m.local[moving], m.poses[moving]);
@@ -370,7 +392,7 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
     bool touching_before = out.touching;
     out.touching = false;
     std::vector<Impl::Bore> bores;
-    m.Analytic(moving, j, velocity, ref, dt, &out, &bores);
+    m.Analytic(moving, j, velocity, ref, dt, applied_torque, &out, &bores);
     m.Mesh(moving, j, ref, dt, bores, &out);
     if (out.touching && out.others.size() == before) out.others.push_back(j);
     out.touching |= touching_before;

@@ -19,11 +19,15 @@ using model::Pose;
 using model::Vec3;
 
 struct ContactParams {
-  double stiffness = 2e5;          // N/m
-  double damping = 300;            // N*s/m, on the penetration rate
-  double friction = 0.1;           // Coulomb coefficient on wall and chamfer normal forces
-  double loose_clearance = 5e-4;   // m radial: under it a fit is tight (tight_entry)
-  double slip_velocity = 1e-3;     // m/s: friction is regularised below it
+  double stiffness = 2e5;         // N/m
+  double damping = 300;           // N*s/m, on the penetration rate
+  double friction = 0.1;          // Coulomb coefficient on wall and chamfer normal forces
+  double loose_clearance = 5e-4;  // m radial: under it a fit is tight (tight_entry)
+  double slip_velocity = 1e-3;    // m/s: friction is regularised below it
+  /// N*m/rad: how stiffly the tool holds a peg's tilt. A torque about an axis across the bore
+  /// tilts the peg until the walls stop it (at 2 * clearance / engaged length); the walls take
+  /// the rest of the torque as two opposed normal forces at the ends of the engaged length.
+  double tool_rotational_stiffness = 50;
   double chamfer = 5e-4;           // m: default entry chamfer of holes
   double align_cos = 0.996194698;  // cos 5 deg: axes closer than this mate analytically
   double capture_margin = 2e-3;    // m
@@ -86,11 +90,17 @@ struct ContactResult {
   /// Sum of k * n * n^T over the contacts (cell frame): what the force controller's implicit
   /// step needs to stay stable for any damping.
   Eigen::Matrix3d stiffness = Eigen::Matrix3d::Zero();
+  /// The friction force's derivative by the velocity (cell frame, N*s/m): the same step needs it
+  /// so that friction that changes sign with the velocity does not make it chatter.
+  Eigen::Matrix3d friction_slope = Eigen::Matrix3d::Zero();
   bool mated = false;  // an analytic pair is active
   /// An active pair with a tight fit (radial clearance under ContactParams::loose_clearance)
   /// whose peg has crossed the hole's entry: a part that falls does not slide in by itself.
   bool tight_entry = false;
   double engaged = 0;  // of the deepest active pair
+  /// The part of the applied torque the bore walls take (cell frame, on the walls): what a
+  /// force/torque sensor at the wrist measures of the dither.
+  Vec3 wall_torque = Vec3::Zero();
 };
 
 class ContactModel {
@@ -106,8 +116,11 @@ class ContactModel {
   int size() const;
 
   /// Contact of body \p moving (already at its new pose, moving with \p velocity) with the
-  /// others; torques about \p ref.
-  ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt);
+  /// others; torques about \p ref. \p applied_torque is the torque the tool puts on the moving
+  /// body (the dither, cell frame): in a bore, the walls take what the tool's compliance does
+  /// not, as a couple over the engaged length (ContactParams::tool_rotational_stiffness).
+  ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
+                        const Vec3& applied_torque = Vec3::Zero());
   /// The height of a body's lowest point in the cell frame (the table test): its mesh's
   /// lowest vertex (its cylinders' ends without a mesh); +inf for a body with neither.
   double Bottom(int body) const;

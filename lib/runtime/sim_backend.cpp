@@ -167,6 +167,7 @@ BeginResult SimBackend::Begin(const Activity& a) {
     if (damping_ <= 0) return BeginResult::Rejected("damping must be positive");
     axis_ = task_frame_.rotation * Vec3::UnitZ() * (f_des_ < 0 ? -1.0 : 1.0);
     mode_ = Mode::kForce;
+    seated_since_ = -1;
     s_.force_mode = true;
     return BeginResult::Started();
   }
@@ -392,18 +393,26 @@ void SimBackend::ForceStep(double t) {
   const Eigen::Matrix3d r = task_frame_.rotation.toRotationMatrix();
   Vec3 f_task = s_.wrench_valid ? Vec3(r.transpose() * s_.force) : Vec3::Zero();
   Vec3 error = Vec3(0, 0, f_des_) - f_task;
-  // Backward-Euler step of v = D (F_des - F(x)): stable for any damping and contact stiffness.
+  // Backward-Euler step of v = D (F_des - F(x, v)): the contact force next cycle is this one
+  // plus K v dt (the springs) plus C (v - v_prev) (the dampers, C = K c / k, and the friction's
+  // slope at the current velocity), so (I + D (K dt + C)) v = D (error + C v_prev). Stable for
+  // any damping, contact stiffness and friction: a stuck peg creeps instead of chattering.
+  const ContactParams params;
   Eigen::Matrix3d k_task = r.transpose() * contact_result_.stiffness * r;
-  Eigen::Matrix3d system =
-      Eigen::Matrix3d::Identity() +
-      damping_ * k_task * (dt_ + ContactParams{}.damping / ContactParams{}.stiffness);
-  Vec3 v_task = system.ldlt().solve(damping_ * error);
+  Eigen::Matrix3d c_task = k_task * (params.damping / params.stiffness) +
+                           r.transpose() * contact_result_.friction_slope * r;
+  Eigen::Matrix3d system = Eigen::Matrix3d::Identity() + damping_ * (k_task * dt_ + c_task);
+  Vec3 v_prev = r.transpose() * vel_;
+  Vec3 v_task = system.ldlt().solve(damping_ * (error + c_task * v_prev));
   Vec3 v = r * v_task;
   double vmax = bundle_.robot.max_speed;
   if (v.norm() > vmax) v *= vmax / v.norm();
   Vec3 dv = v - vel_;
+  // In free space the tool speeds up within the robot's acceleration limit; in contact it
+  // follows the controller's velocity (the arm moves micrometres, and the implicit step above
+  // is stable only if the velocity it computes is the one applied).
   double dv_max = bundle_.robot.max_acceleration * dt_;
-  if (dv.norm() > dv_max) dv *= dv_max / dv.norm();
+  if (!contact_result_.touching && dv.norm() > dv_max) dv *= dv_max / dv.norm();
   vel_ += dv;
   (void)t;
   SetTcp(Pose{s_.tcp.position + vel_ * dt_, s_.tcp.rotation});

@@ -25,12 +25,13 @@ struct SimConstants {
   double guarded_speed = 0.01;      // m/s default of guarded_cartesian
   double damping = 0.002;           // (m/s)/N default of the force controller
   double dither_frequency = 2;      // Hz
-  double dither_engagement = 2e-3;  // m of engagement over which the walls take the dither
   double screw_run_torque = 0.05;   // N*m while the screw runs down
   double screw_seat_stiffness = 5;  // N*m/rad once seated
   double screw_pitch = 7e-4;        // m per turn
   double screw_turns = 5;           // turns to seat when the geometry gives no depth
   double table_height = 0;          // m: the work surface (the plane z = 0 of the cell)
+  double seat_band = 0.05;          // cylinder_insert: seated when the force is this near the
+  double seat_time = 0.1;           //   commanded for this long (s), near the length (1 mm)
   double drop_step = 2.5e-4;        // m: a released part falls in steps of this until it rests
   double drop_limit = 1.0;          // m: at most this far
   double hole_probe = 1.5e-3;       // m beyond a screw's shank: the ring that finds a hole
@@ -109,6 +110,7 @@ class SimBackend : public Backend {
   double f_des_ = 0, damping_ = 0, dither_amp_ = 0, dither_freq_ = 0, length_ = 0;
   double timeout_ = 0, max_force_ = 0;
   ContactResult contact_result_;
+  double seated_since_ = -1;  // cylinder_insert: when the force came within seat_band
   // Screwing.
   double screw_angle_ = 0, screw_speed_ = 0, seat_angle_ = -1, seat_travel_ = 0, pitch_ = 0;
   double travelled_ = 0;

@@ -28,7 +28,15 @@ void SimBackend::UpdateSensors(double t) {
     in_feeder_[held_] = false;  // out of the feeder: from now on it touches what it meets
   }
   if (held_ >= 0 && !screwing && !in_feeder_[held_]) {
-    contact_result_ = contact_.Compute(held_, vel_, s_.tcp.position, dt_);
+    Vec3 dither = Vec3::Zero();
+    if (mode_ == Mode::kForce && dither_amp_ > 0) {
+      // The tool's dither torques about the task frame's x and y (seed 001); what of them the
+      // sensor measures is what the bore's walls take (ContactModel::Compute).
+      double phase = 2 * std::numbers::pi * dither_freq_ * t;
+      dither = task_frame_.rotation *
+               Vec3(dither_amp_ * std::sin(phase), dither_amp_ * std::cos(phase), 0);
+    }
+    contact_result_ = contact_.Compute(held_, vel_, s_.tcp.position, dt_, dither);
     const bool on_parts = contact_result_.touching;
     AddTable(held_, &contact_result_);
     table_contact_ = contact_result_.touching && !on_parts;
@@ -47,13 +55,6 @@ void SimBackend::UpdateSensors(double t) {
     }
   }
   s_.in_contact = contact_result_.touching;
-  if (mode_ == Mode::kForce && dither_amp_ > 0 && contact_result_.engaged > 0) {
-    // The walls take the dither torques once the peg is engaged (seed 001 Fig. 7).
-    double phase = 2 * std::numbers::pi * dither_freq_ * t;
-    Vec3 local(dither_amp_ * std::sin(phase), dither_amp_ * std::cos(phase), 0);
-    double engaged = std::min(1.0, contact_result_.engaged / k_.dither_engagement);
-    torque += task_frame_.rotation * (local * engaged);
-  }
   if (screwing) {
     // Only a screw whose thread bites resists the bit.
     double resist = held_ >= 0 && screw_in_hole_ ? k_.screw_run_torque : 0.0;
@@ -103,8 +104,19 @@ StepResult SimBackend::Completion(double t) {
     case Mode::kForce:
       if (s_.wrench_valid && s_.force.norm() > max_force_)
         return StepResult::Ended("force_exceeded");
-      if (skill == "cylinder_insert" && (s_.tcp.position - start_position_).dot(axis_) >= length_) {
-        return StepResult::Ended("inserted");
+      if (skill == "cylinder_insert") {
+        // Inserted: seated against what stops it (the bottom, a collar, a shoulder), the
+        // measured force at the commanded one (seed 001 Fig. 7's plateau), near the length; or
+        // half a millimetre past the length with nothing stopping it (a through hole).
+        const double travelled = (s_.tcp.position - start_position_).dot(axis_);
+        const bool at_force = s_.wrench_valid && f_axis >= (1 - k_.seat_band) * std::abs(f_des_);
+        if (at_force && travelled >= length_ - kDepthTolerance / 2) {
+          if (seated_since_ < 0) seated_since_ = s_.time;
+          if (s_.time - seated_since_ >= k_.seat_time - 1e-9) return StepResult::Ended("inserted");
+        } else {
+          seated_since_ = -1;
+        }
+        if (!at_force && travelled >= length_ + 5e-4) return StepResult::Ended("inserted");
       }
       if (skill == "press" && s_.wrench_valid && f_axis >= 0.95 * std::abs(f_des_))
         return StepResult::Ended("pressed");

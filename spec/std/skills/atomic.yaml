@@ -51,10 +51,11 @@ atomic_skills:
       damping: {type: scalar, unit: m/s/N, set: internal, default: 0.002 m/s/N}
       timeout: {type: scalar, unit: s, default: 20 s}
     events: [inserted, timeout, force_exceeded]
+    # `inserted` is the skill's own end: from the hole's mouth (where grasp_and_insert's
+    # approach ends), seated against what stops the part (a blind hole's bottom, a collar, a
+    # shoulder) within 1 mm of the length, the measured force within 5% of the set-point for
+    # 0.1 s (seed 001 Fig. 7's plateau); or 0.5 mm past the length with nothing stopping it.
     monitors:
-      # From the hole's mouth (where grasp_and_insert's approach ends) the whole length, less
-      # 0.3 mm for the contact's compliance at a blind hole's bottom or a shaft's shoulder.
-      - {event: inserted, kind: depth_reached, depth: insertion_length, axis: "[0, 0, -1]", tolerance: 0.3 mm}
       - {event: force_exceeded, kind: force_above, threshold: "4 * abs(insertion_force)", axis: "[0, 0, 1]"}
       - {event: timeout, kind: timeout, seconds: timeout}
     inputs: [wrench, tool_pose]

@@ -128,40 +128,46 @@ TEST_CASE("contact: the analytic peg/hole model (chamfer, walls, bottom, face, j
 }
 
 TEST_CASE(
-    "sim: the compressor's guarded approach ends on its force observer and the insertion is seed "
-    "001's",
+    "sim: the compressor's insertion is seed 001's damping force controller against the walls' "
+    "friction: an entry spike, the plateau at the set-point when seated, the dither the walls take",
     "[runtime][sim][compressor]") {
   auto run = RunBundle("compressor/bundle.json");
   REQUIRE(run->loaded);
   CHECK(run->result.success);
   for (const char* task : {"insert_littlerotor", "insert_bigrotor"}) {
-    std::string approach = std::string(task) + "/approach";
-    std::vector<const tcc::runtime::Event*> fired = run->Of("observer", approach);
-    REQUIRE(fired.size() == 1);
+    const std::string approach = std::string(task) + "/approach";
+    const std::string insert = std::string(task) + "/insert";
     // The rotor is aligned with its bore: the approach reaches the mouth without a force.
     CHECK(run->OutcomeOf(approach) == "reached");
-    CHECK(run->OutcomeOf(std::string(task) + "/insert") == "inserted");
+    CHECK(run->OutcomeOf(insert) == "inserted");
+    // The test bundle's set-points (seed 001 Tab. II, tests/runtime/make_bundles.py).
+    const double commanded = std::string(task) == "insert_littlerotor" ? -31.1 : -33.5;
+    const double dither = std::string(task) == "insert_littlerotor" ? 1.13 : 1.33;
+    const double t0 = run->Of("enter", insert).front()->t;
+    const double t1 = run->Of("exit", insert).front()->t;
+    // Early (the first tenth of the time): short engagement, the walls press hard, friction
+    // peaks; late (before seating): the long engagement takes the dither with small forces.
+    double early = 0, late = 0, max_torque = 0, last_fz = 0;
+    for (const auto* s : run->Of("sample")) {
+      if (s->t < t0 || s->t > t1) continue;
+      const std::vector<double>& w = s->vector.at("wrench");
+      REQUIRE(w.size() == 6);
+      CHECK(w[2] <= 1e-9);  // the tool pushes down or not at all
+      const double f = -w[2];
+      if (s->t < t0 + 0.1 * (t1 - t0)) early = std::max(early, f);
+      if (s->t > t0 + 0.5 * (t1 - t0) && s->t < t1 - 0.3) late = std::max(late, f);
+      max_torque = std::max(max_torque, std::hypot(w[3], w[4]));
+      last_fz = w[2];
+    }
+    INFO(task << ": entry " << early << " N, late " << late << " N, at the seat " << last_fz
+              << " N, dither measured " << max_torque << " N*m");
+    CHECK(early > 3 * late);                           // the entry spike
+    CHECK(early < -commanded);                         // which the controller pushes through
+    CHECK(last_fz == Approx(commanded).epsilon(0.1));  // seated: the plateau at the set-point
+    CHECK(max_torque > 0.5);                           // the walls take the dither ...
+    CHECK(max_torque <= dither + 1e-9);                // ... never more than the tool applies
   }
   CHECK(run->OutcomeOf("place_lid/place") == "contact");
-  // During the little rotor's insertion: the damping controller pushes it down against what
-  // resists (an aligned rotor in a 0.05 mm fit: nothing but the walls' friction, so the force
-  // measured stays far under the -31 N commanded; see spec/runtime.md), with the dither torques
-  // of 1.13 N*m about x and y.
-  double t0 = run->Of("enter", "insert_littlerotor/insert").front()->t;
-  double t1 = run->Of("exit", "insert_littlerotor/insert").front()->t;
-  double max_tx = 0, min_fz = 0;
-  size_t samples = 0;
-  for (const auto* s : run->Of("sample")) {
-    if (s->t < t0 + 0.5 || s->t > t1 - 0.5) continue;
-    const std::vector<double>& w = s->vector.at("wrench");
-    REQUIRE(w.size() == 6);
-    ++samples;
-    CHECK(w[2] <= 1e-9);  // the tool pushes down or not at all
-    max_tx = std::max(max_tx, std::hypot(w[3], w[4]));
-    min_fz = std::min(min_fz, w[2]);
-  }
-  CHECK(samples > 100);
-  CHECK(max_tx == Approx(1.13).margin(0.01));
   // Every part ends near its assembled pose.
   const std::string& errors = run->Of("end").front()->json.at("assembly_error");
   CHECK(errors.find("e-05") != std::string::npos);
