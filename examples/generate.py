@@ -244,6 +244,9 @@ def cranfield():
     pend = Part("pendulum", (px * MM, (py - 20) * MM, z_bar * MM))
     pend.plane("bottom_face", (-10 * MM, -30 * MM, 0.0), (0, 0, -1), (0.0, 20 * MM), (0.0, 60 * MM), (0, 0, 0))
     pend.cylinder("bore", (0, 20 * MM, 0), (0, 0, 1), sh_hole / 2 * MM, (0.0, bar_t * MM), 0.0)
+    # Grasped at the far end of the bar: at the middle, the gripper's body (30 mm across) would
+    # come down onto the shaft, which stands 42 mm above the bore.
+    pend.vertex("grasp", (0, -20 * MM, bar_t * MM))
     pend.solid(+1, "box", (20, 60, bar_t), (0, 0, bar_t / 2))
     pend.solid(-1, "cyl", (sh_hole, bar_t), (0, 20, bar_t / 2))
     files["parts/pendulum.json"] = pend.to_json()

@@ -5,6 +5,7 @@
 find_package(fcl REQUIRED)
 find_package(Threads REQUIRED)
 tcc_add_library(collision
-  SOURCES broad_phase.cpp collision_mesh.cpp penetration.cpp primitives.cpp triangle_bvh.cpp
+  SOURCES broad_phase.cpp collision_mesh.cpp penetration.cpp primitives.cpp tool_volumes.cpp
+    triangle_bvh.cpp
   PUBLIC_DEPS tcc::model
   PRIVATE_DEPS fcl Threads::Threads)

@@ -3,7 +3,7 @@
 # else; its headers stay in planner.cpp.
 find_package(ompl REQUIRED)
 tcc_add_library(motion
-  SOURCES cell_checker.cpp planner.cpp tool_volumes.cpp transfers.cpp
-  PUBLIC_DEPS tcc::model tcc::support
-  PRIVATE_DEPS tcc::collision ${OMPL_LIBRARIES})
+  SOURCES cell_checker.cpp planner.cpp transfers.cpp
+  PUBLIC_DEPS tcc::model tcc::support tcc::collision
+  PRIVATE_DEPS ${OMPL_LIBRARIES})
 target_include_directories(tcc_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -179,26 +179,33 @@ struct ContactModel::Impl {
   std::vector<std::shared_ptr<const collision::CollisionMesh>> meshes;
   // Remembers which pairs are apart, so that most steps skip the exact penetration test.
   collision::PenetrationMemo memo;
-  std::map<long, double> prev_depth, next_depth;
-  // Neighbour list of the moving body: bodies near its AABB when the list was built.
-  int list_body = -1;
-  Vec3 list_position = Vec3::Zero();
-  std::vector<int> neighbours;
+  // Per moving body (the held part, the tool): the contacts' depths last cycle and this one,
+  // for the dampers, and the bodies near its AABB when its list was built.
+  struct Moving {
+    std::map<long, double> prev_depth, next_depth;
+    bool list_valid = false;
+    Vec3 list_position = Vec3::Zero();
+    std::vector<int> neighbours;
+  };
+  std::map<int, Moving> movers;
+  Moving* current = nullptr;  // the one Compute works for
   size_t narrow_calls = 0;
 
   void BuildNeighbours(int moving, const Aabb& box) {
-    neighbours.clear();
+    Moving& mv = movers[moving];
+    mv.neighbours.clear();
     for (int j = 0; j < static_cast<int>(bodies.size()); ++j) {
-      if (j != moving && box.Overlaps(world[j], kNeighbourMargin)) neighbours.push_back(j);
+      if (j != moving && !bodies[j].tool && box.Overlaps(world[j], kNeighbourMargin))
+        mv.neighbours.push_back(j);
     }
-    list_body = moving;
-    list_position = poses[moving].position;
+    mv.list_valid = true;
+    mv.list_position = poses[moving].position;
   }
 
   double Force(long key, double depth, double dt) {
-    auto it = prev_depth.find(key);
-    double rate = it == prev_depth.end() ? 0 : (depth - it->second) / dt;
-    next_depth[key] = depth;
+    auto it = current->prev_depth.find(key);
+    double rate = it == current->prev_depth.end() ? 0 : (depth - it->second) / dt;
+    current->next_depth[key] = depth;
     return std::max(0.0, params.stiffness * depth + params.damping * rate);
   }
 
@@ -330,7 +337,9 @@ void ContactModel::SetPose(int body, const Pose& pose) {
   Impl& m = *impl_;
   m.poses[body] = pose;
   m.world[body] = Transformed(m.local[body], pose);
-  if (body != m.list_body) m.list_body = -1;  // a static body moved: rebuild lists
+  if (!m.movers.count(body)) {
+    for (auto& [b, mv] : m.movers) mv.list_valid = false;  // a static body moved: rebuild lists
+  }
 }
 
 const Pose& ContactModel::pose(int body) const { return impl_->poses[body]; }
@@ -360,7 +369,8 @@ bool ContactModel::MeshTouches(int body) {
   Impl& m = *impl_;
   if (!m.meshes[body]) return false;
   for (int j = 0; j < size(); ++j) {
-    if (j == body || !m.meshes[j] || !m.world[body].Overlaps(m.world[j], 1e-3)) continue;
+    if (j == body || m.bodies[j].tool || !m.meshes[j] || !m.world[body].Overlaps(m.world[j], 1e-3))
+      continue;
     ++m.narrow_calls;
     uint64_t pair = static_cast<uint64_t>(body) << 32 | static_cast<uint32_t>(j);
     if (m.memo.Query(pair, *m.meshes[body], m.poses[body], *m.meshes[j], m.poses[j])) return true;
@@ -371,23 +381,27 @@ bool ContactModel::MeshTouches(int body) {
 bool ContactModel::HasMesh(int body) const { return impl_->meshes[body] != nullptr; }
 
 void ContactModel::ResetHistory() {
-  impl_->prev_depth.clear();
-  impl_->next_depth.clear();
+  for (auto& [b, mv] : impl_->movers) {
+    mv.prev_depth.clear();
+    mv.next_depth.clear();
+  }
 }
 
 ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
-                                    const Vec3& applied_torque) {
+                                    const Vec3& applied_torque, int ignore) {
   Impl& m = *impl_;
   ContactResult out;
   const Aabb box = Transformed(m.local[moving], m.poses[moving]);
   if (box.empty()) return out;
-  if (m.list_body != moving ||
-      (m.poses[moving].position - m.list_position).norm() > kNeighbourMargin / 2) {
+  Impl::Moving& mv = m.movers[moving];
+  if (!mv.list_valid ||
+      (m.poses[moving].position - mv.list_position).norm() > kNeighbourMargin / 2) {
     m.BuildNeighbours(moving, box);
   }
-  m.next_depth.clear();
-  for (int j : m.neighbours) {
-    if (!box.Overlaps(m.world[j], 1e-3)) continue;
+  m.current = &mv;
+  mv.next_depth.clear();
+  for (int j : mv.neighbours) {
+    if (j == ignore || !box.Overlaps(m.world[j], 1e-3)) continue;
     size_t before = out.others.size();
     bool touching_before = out.touching;
     out.touching = false;
@@ -397,7 +411,7 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
     if (out.touching && out.others.size() == before) out.others.push_back(j);
     out.touching |= touching_before;
   }
-  m.prev_depth.swap(m.next_depth);
+  mv.prev_depth.swap(mv.next_depth);
   return out;
 }
 

@@ -50,6 +50,9 @@ struct ContactBody {
   std::string name;
   const model::Mesh* mesh = nullptr;  // nullptr: no mesh (cylinders only, or nothing)
   std::vector<CylinderGeom> cylinders;
+  /// The robot's tool (gripper and wrist volumes): it moves with the TCP and meets the parts,
+  /// but no part's contact counts it.
+  bool tool = false;
 };
 
 struct ContactPoint {
@@ -116,11 +119,11 @@ class ContactModel {
   int size() const;
 
   /// Contact of body \p moving (already at its new pose, moving with \p velocity) with the
-  /// others; torques about \p ref. \p applied_torque is the torque the tool puts on the moving
-  /// body (the dither, cell frame): in a bore, the walls take what the tool's compliance does
-  /// not, as a couple over the engaged length (ContactParams::tool_rotational_stiffness).
+  /// others (but \p ignore); torques about \p ref. \p applied_torque is the torque the tool puts on
+  /// the moving body (the dither, cell frame): in a bore, the walls take what the tool's compliance
+  /// does not, as a couple over the engaged length (ContactParams::tool_rotational_stiffness).
   ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
-                        const Vec3& applied_torque = Vec3::Zero());
+                        const Vec3& applied_torque = Vec3::Zero(), int ignore = -1);
   /// The height of a body's lowest point in the cell frame (the table test): its mesh's
   /// lowest vertex (its cylinders' ends without a mesh); +inf for a body with neither.
   double Bottom(int body) const;

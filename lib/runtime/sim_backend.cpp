@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "tcc/collision/tool_volumes.h"
+
 namespace tcc::runtime {
 
 namespace {
@@ -20,6 +22,25 @@ std::optional<Pose> PoseOf(const Activity& a, const char* key) {
   return it->second.pose;
 }
 
+// The default tool's gripper and wrist volumes (lib/collision, what lib/motion plans with) as
+// one mesh in the TCP frame.
+const model::Mesh& ToolMesh() {
+  static const model::Mesh mesh = [] {
+    model::Mesh m;
+    const collision::ToolVolumes& v = collision::DefaultToolVolumes();
+    for (const model::Mesh* part : {&v.gripper, &v.wrist}) {
+      const uint32_t base = static_cast<uint32_t>(m.vertices.size());
+      m.vertices.insert(m.vertices.end(), part->vertices.begin(), part->vertices.end());
+      for (const auto& t : part->triangles)
+        m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    }
+    m.min = v.gripper.min.cwiseMin(v.wrist.min);
+    m.max = v.gripper.max.cwiseMax(v.wrist.max);
+    return m;
+  }();
+  return mesh;
+}
+
 std::vector<ContactBody> Bodies(const Bundle& b, const SimOptions& o, const ContactParams& params) {
   std::vector<ContactBody> bodies;
   for (const Part& p : b.parts) {
@@ -30,6 +51,11 @@ std::vector<ContactBody> Bodies(const Bundle& b, const SimOptions& o, const Cont
     for (const Cylinder& c : p.cylinders) body.cylinders.push_back(CylinderOf(p, c, params));
     bodies.push_back(std::move(body));
   }
+  ContactBody tool;
+  tool.name = "the gripper";
+  tool.mesh = &ToolMesh();
+  tool.tool = true;
+  bodies.push_back(std::move(tool));
   return bodies;
 }
 
@@ -56,7 +82,9 @@ SimBackend::SimBackend(const Bundle& bundle, const SimOptions& options)
     handled_.push_back(false);
     contact_.SetPose(static_cast<int>(i), in_feeder_.back() ? FeederPose(pose) : pose);
   }
+  tool_ = static_cast<int>(bundle.parts.size());
   s_.tcp = bundle.robot.home;
+  contact_.SetPose(tool_, s_.tcp);
 }
 
 // A movable part that a task handles and whose start pose is its assembled pose (the project
@@ -114,6 +142,7 @@ SimStats SimBackend::stats() const {
 
 void SimBackend::SetTcp(const Pose& p) {
   s_.tcp = p;
+  contact_.SetPose(tool_, p);
   if (held_ >= 0) {
     part_pose_[held_] = p * grip_;
     contact_.SetPose(held_, part_pose_[held_]);

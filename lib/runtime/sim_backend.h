@@ -117,6 +117,8 @@ class SimBackend : public Backend {
   bool driven_ = false;  // the bit holds the screw held_ (it came to the bit, not the gripper)
   bool screw_in_hole_ = false;  // the screw's tip is in a hole, so its thread bites
   bool table_contact_ = false;
+  int tool_ = -1;             // the tool's body in the contact model (after the parts)
+  std::string tool_touches_;  // the part the gripper or wrist touches this cycle, "" when none
   // Timed activities (gripper, tool change, recognize).
   double timed_end_ = 0;
   // Faults.

@@ -40,9 +40,26 @@ void SimBackend::UpdateSensors(double t) {
     const bool on_parts = contact_result_.touching;
     AddTable(held_, &contact_result_);
     table_contact_ = contact_result_.touching && !on_parts;
-    force = -contact_result_.force;  // what the tool exerts on the surroundings
-    torque = -contact_result_.torque;
   }
+  // The gripper and wrist meet the cell too (not the part they hold, nor the part they are
+  // about to take); not while they work at a feeder, which is not in the cell.
+  tool_touches_.clear();
+  const int ignore = held_ >= 0 ? held_ : PartIndex(act_.part);
+  const bool at_feeder = ignore >= 0 && in_feeder_[ignore];
+  if ((s_.moving || mode_ == Mode::kForce) && !at_feeder) {
+    ContactResult tool = contact_.Compute(tool_, vel_, s_.tcp.position, dt_, Vec3::Zero(), ignore);
+    AddTable(tool_, &tool);
+    if (tool.touching) {
+      tool_touches_ = tool.others.empty() ? "the table" : contact_.name(tool.others.front());
+      contact_result_.force += tool.force;
+      contact_result_.torque += tool.torque;
+      contact_result_.stiffness += tool.stiffness;
+      contact_result_.touching = true;
+      contact_result_.max_depth = std::max(contact_result_.max_depth, tool.max_depth);
+    }
+  }
+  force = -contact_result_.force;  // what the tool exerts on the surroundings
+  torque = -contact_result_.torque;
   if (held_ < 0 && mode_ == Mode::kForce) {
     // Nothing held (a press with the closed gripper): the tool touches the task frame's xy plane.
     Vec3 z = task_frame_.rotation * Vec3::UnitZ();
@@ -70,11 +87,15 @@ void SimBackend::UpdateSensors(double t) {
     force += (vel_.norm() > 1e-9 ? Vec3(vel_.normalized()) : Vec3(-Vec3::UnitZ())) * 50.0;
   // A contact that pushes against the motion; a part lifted off its support is not a collision.
   bool opposing = contact_result_.force.dot(vel_) < 0;
-  s_.collision =
-      phantom || (s_.in_contact && opposing && act_.skill == "move_cartesian" && held_ >= 0);
+  // The gripper and wrist touch nothing on purpose: any contact of theirs in a free move is one.
+  const bool free_move = act_.skill == "move_cartesian";
+  s_.collision = phantom || (free_move &&
+                             ((s_.in_contact && opposing && held_ >= 0) || !tool_touches_.empty()));
   s_.collision_with.clear();
   if (phantom) {
     s_.collision_with = "an injected obstacle";
+  } else if (s_.collision && !tool_touches_.empty()) {
+    s_.collision_with = tool_touches_ + " (the gripper or wrist)";
   } else if (s_.collision && !contact_result_.others.empty()) {
     s_.collision_with = contact_.name(contact_result_.others.front());
   } else if (s_.collision && table_contact_) {

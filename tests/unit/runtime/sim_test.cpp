@@ -234,6 +234,29 @@ TEST_CASE("sim: a collision with the environment stops the motion (collision out
   }
 }
 
+TEST_CASE("sim: the gripper and wrist volumes collide with the cell", "[runtime][sim]") {
+  SECTION("an empty gripper driven down beside the plate") {
+    // The plate is 100 mm square, 40 mm high, at the origin. The TCP goes down 25 mm beside its
+    // edge (x = 75 mm) to 10 mm above the table: nothing at the fingers, but the gripper's
+    // body, 80 mm wide and from 20 mm behind the TCP, comes down onto the plate.
+    auto run = RunBundle("peg_in_hole/bundle.json", {}, "", false, "",
+                         [](Bundle& b) { SetGoalZ(b, "insert_peg", "pregrasp", -0.075, 0.01); });
+    REQUIRE(run->loaded);
+    CHECK(run->OutcomeOf("insert_peg/pregrasp") == "collision");
+    const auto* fired = run->Of("observer", "insert_peg/pregrasp").front();
+    CHECK(fired->Get("reason") == "collision with plate (the gripper or wrist)");
+    // The tool stopped over the plate, its body not far into it.
+    const std::string& robot = run->Of("end").front()->json.at("robot");
+    CHECK(robot.find("\"holding\":\"\"") != std::string::npos);
+  }
+  SECTION("50 mm from the plate's edge, the same move is fine") {
+    auto run = RunBundle("peg_in_hole/bundle.json", {}, "", false, "",
+                         [](Bundle& b) { SetGoalZ(b, "insert_peg", "pregrasp", -0.05, 0.01); });
+    REQUIRE(run->loaded);
+    CHECK(run->OutcomeOf("insert_peg/pregrasp") == "reached");
+  }
+}
+
 TEST_CASE("sim: recognize returns the world file's pose with seeded noise, or not_found",
           "[runtime][sim]") {
   std::string world = "parts:\n  pin: {pose: {position: [310 mm, 190 mm, 0 mm]}}\n";

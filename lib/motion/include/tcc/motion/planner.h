@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tcc/collision/tool_volumes.h"
 #include "tcc/model/part.h"
 #include "tcc/model/pose.h"
 
@@ -81,11 +82,7 @@ std::vector<std::string> ContactMoveHits(TransferProblem problem);
 /// points): a move that ends with it under the table is an error too.
 double BodyBottom(const std::vector<BodyPiece>& body, const model::Pose& tool);
 
-/// The gripper and wrist volumes of tcc's default tool (spec/motion.md "The moving body"), in
-/// the tool frame: boxes behind the tool centre point (z of the tool points into the part).
-struct ToolVolumes {
-  model::Mesh gripper, wrist;
-};
-const ToolVolumes& DefaultToolVolumes();
+using collision::DefaultToolVolumes;
+using collision::ToolVolumes;
 
 }  // namespace tcc::motion

@@ -1,14 +1,15 @@
 // The default tool's volumes (spec/motion.md "The moving body"): a two-finger gripper's body
-// and the wrist and flange behind it, as boxes in the tool frame. The tool frame's z points
+// and the wrist and flange behind it, as boxes in the tool frame. lib/motion plans transfers
+// with them and the simulator collides them with the cell. The tool frame's z points
 // into the part, so the volumes lie at negative z; they start 20 mm behind the tool centre
 // point, which is at most 10 mm inside the part's top (task_context.cpp's grasp), so they
 // clear the part they hold.
+#include "tcc/collision/tool_volumes.h"
+
 #include <algorithm>
 #include <cmath>
 
-#include "tcc/motion/planner.h"
-
-namespace tcc::motion {
+namespace tcc::collision {
 
 namespace {
 
@@ -59,4 +60,4 @@ const ToolVolumes& DefaultToolVolumes() {
   return volumes;
 }
 
-}  // namespace tcc::motion
+}  // namespace tcc::collision
