@@ -115,16 +115,18 @@ json StateJson(const bundle::State& s) {
       return j;
     case K::kDialog:
       j["dialog"] = s.dialog;
-      return j;
+      if (!s.choices.empty()) j["choices"] = s.choices;
+      if (!s.dialog_default.empty()) j["default"] = s.dialog_default;
+      break;
     case K::kSkill:
     case K::kBlock:
       break;
   }
   if (s.kind == K::kSkill) j["skill"] = s.skill;
-  j["config"] = ConfigJson(s.config);
+  if (s.kind != K::kDialog) j["config"] = ConfigJson(s.config);
   json monitors = json::array();
   for (const bundle::Monitor& m : s.monitors) monitors.push_back(MonitorJson(m));
-  j["monitors"] = monitors;
+  if (s.kind != K::kDialog || !s.monitors.empty()) j["monitors"] = monitors;
   if (!s.model_actions.empty()) {
     json acts = json::array();
     for (const auto& a : s.model_actions)

@@ -3,9 +3,11 @@
 // codes (the index of the event in the atomic skill's `events`).
 #include "tcc/emit/urscript_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "tcc/model/bundle.h"
@@ -190,9 +192,9 @@ const char* kLibrary =
     return 0
   end
   def tcc_ask(message):
-    # events: continue, abort
-    popup(message, "tcc", False, False, blocking=True)
-    return 0
+    # events: continue, repeat, abort: the operator types the number of an answer the message
+    # lists; the caller takes anything else as the dialog's default
+    return request_integer_from_primary_client(message)
   end
   def tcc_unsupported(what):
     popup(what, "tcc: not available on this controller", False, True, blocking=True)
@@ -381,22 +383,77 @@ class ProgramWriter {
     }
   }
 
+  // A state machine of the task, or a block's nested one inside it.
+  struct Level {
+    const bundle::Fsm* fsm = nullptr;
+    std::string prefix;  // "" for the task's, "block/" inside a block
+    const Level* parent = nullptr;
+    const bundle::State* block = nullptr;  // the block whose activity this is
+  };
+
+  // URScript runs a block's nested states as states of the task's loop; its own observers and
+  // conditions have no URScript form (the helpers observe only their atomic skill's monitors).
+  bool HasOwnObservers(const bundle::State& s) const {
+    if (!s.preconditions.empty() || !s.postconditions.empty()) return true;
+    size_t atomic = 0;
+    if (const model::AtomicSkill* a = in_.project->FindAtomicSkill(CallName(s))) {
+      for (const model::MonitorDecl& m : a->monitors)
+        atomic += m.kind != "done" && m.kind != "failed" && m.kind != "answer";
+    }
+    return s.monitors.size() > atomic;
+  }
+
+  void Collect(const bundle::Fsm& fsm, const std::string& prefix, const Level* parent,
+               const bundle::State* block, std::vector<std::unique_ptr<Level>>* out) {
+    out->push_back(std::make_unique<Level>(Level{&fsm, prefix, parent, block}));
+    const Level* me = out->back().get();
+    for (const bundle::State& s : fsm.states) {
+      if (s.kind == bundle::State::Kind::kBlock && s.fsm && !HasOwnObservers(s) &&
+          out->size() < 64) {
+        Collect(*s.fsm, prefix + s.name + "/", me, &s, out);
+      }
+    }
+  }
+
+  static bool Expanded(const bundle::State& s, const std::map<std::string, int>& ids,
+                       const Level& level) {
+    return s.kind == bundle::State::Kind::kBlock && !ids.count(level.prefix + s.name);
+  }
+
   void Task(const model::TaskInstance& inst) {
     out_ += "  textmsg(\"tcc: " + inst.path + " (" + inst.skill + ")\")\n";
     if (!inst.fsm) return;
     const bundle::Fsm& fsm = *inst.fsm;
+    std::vector<std::unique_ptr<Level>> levels;
+    Collect(fsm, "", nullptr, nullptr, &levels);
+    // An id per state that runs (a block whose nested states run has none of its own).
+    std::map<std::string, const Level*> child;  // block path -> its nested level
+    for (const auto& l : levels) {
+      if (l->block) child[l->parent->prefix + l->block->name] = l.get();
+    }
     std::map<std::string, int> ids;
     int next = 1;
-    for (const bundle::State& s : fsm.states) ids[s.name] = next++;
-    auto target = [&](const std::string& name) {
-      auto it = ids.find(name);
+    for (const auto& l : levels) {
+      for (const bundle::State& s : l->fsm->states) {
+        if (s.kind == bundle::State::Kind::kBlock && child.count(l->prefix + s.name)) continue;
+        ids[l->prefix + s.name] = next++;
+      }
+    }
+    std::function<int(const Level&, const std::string&, int)> entry =
+        [&](const Level& l, const std::string& name, int depth) -> int {
+      auto c = child.find(l.prefix + name);
+      if (c != child.end() && depth < 64)
+        return entry(*c->second, c->second->fsm->initial, depth + 1);
+      auto it = ids.find(l.prefix + name);
       return it == ids.end() ? 0 : it->second;
     };
     std::set<int> finals, failures;
+    int success_final = 0;
     for (const bundle::State& s : fsm.states) {
       if (s.kind == bundle::State::Kind::kFinal) {
         finals.insert(ids[s.name]);
         if (s.outcome != "success") failures.insert(ids[s.name]);
+        if (s.outcome == "success" && !success_final) success_final = ids[s.name];
       }
     }
     // An outcome that no transition takes ends the skill on it, a failure (spec/runtime.md, as
@@ -406,40 +463,79 @@ class ProgramWriter {
       finals.insert(next);
       failures.insert(next);
     }
+    const int failure = failures.empty() ? 0 : *failures.begin();
+    // Leaving a nested level on an outcome: the block's exit handler, then the block's
+    // transition on it, or the enclosing block ends on it in turn.
+    std::function<int(const Level&, const std::string&, std::string*, int)> leave =
+        [&](const Level& l, const std::string& outcome, std::string* code, int depth) -> int {
+      if (!l.parent || depth > 64) {
+        return outcome == "success" && success_final ? success_final : failure;
+      }
+      *code += ExitCalls(*l.block, "      ");
+      if (const bundle::Transition* tr = l.parent->fsm->FindTransition(l.block->name, outcome)) {
+        *code += GripperCalls(tr->calls, "      ");
+        return entry(*l.parent, tr->to, 0);
+      }
+      return leave(*l.parent, outcome, code, depth + 1);
+    };
     std::string cond = "tcc_s != " + Join(Strings(finals), " and tcc_s != ");
-    out_ += "  tcc_s = " + std::to_string(target(fsm.initial)) + "\n";
+    out_ += "  tcc_s = " + std::to_string(entry(*levels.front(), fsm.initial, 0)) + "\n";
     out_ += "  while " + (finals.empty() ? std::string("False") : cond) + ":\n";
     bool first_branch = true;
-    for (const bundle::State& s : fsm.states) {
-      if (s.kind == bundle::State::Kind::kFinal || s.kind == bundle::State::Kind::kBlock) continue;
-      out_ += std::string(first_branch ? "    if" : "    elif") +
-              " tcc_s == " + std::to_string(ids[s.name]) + ":\n";
-      first_branch = false;
-      std::string call = CallName(s);
-      out_ += "      # " + s.name + (call.empty() ? "" : " (" + call + ")") + "\n";
-      if (s.kind == bundle::State::Kind::kDecision) {
-        // The decision follows the outcome of the state before it.
-        out_ += "      tcc_s = " + std::to_string(target(s.otherwise)) +
-                "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(target(s.then)) +
-                "\n      end\n";
-        continue;
-      }
-      Call(inst, s, call);
-      const model::AtomicSkill* atomic = in_.project->FindAtomicSkill(call);
-      std::vector<std::string> events = atomic ? atomic->events : std::vector<std::string>{"done"};
-      out_ += "      tcc_s = " + std::to_string(failures.empty() ? 0 : *failures.begin()) + "\n";
-      for (const bundle::Transition& tr : fsm.transitions) {
-        if (tr.from != s.name) continue;
-        auto idx = std::find(events.begin(), events.end(), tr.on);
-        if (idx == events.end()) continue;
-        out_ += "      if tcc_r == " + std::to_string(idx - events.begin()) + ":\n";
-        for (const bundle::Call& c : tr.calls) {
-          if (c.call != "gripper") continue;
-          auto action = c.args.find("action");
-          bool close = action != c.args.end() && action->second.text == "close";
-          out_ += std::string("        tcc_gripper(") + (close ? "True" : "False") + ")\n";
+    for (const auto& lp : levels) {
+      const Level& level = *lp;
+      for (const bundle::State& s : level.fsm->states) {
+        if (Expanded(s, ids, level)) continue;
+        if (s.kind == bundle::State::Kind::kFinal && !level.parent) continue;
+        const int id = ids[level.prefix + s.name];
+        out_ += std::string(first_branch ? "    if" : "    elif") +
+                " tcc_s == " + std::to_string(id) + ":\n";
+        first_branch = false;
+        std::string call = CallName(s);
+        out_ += "      # " + level.prefix + s.name + (call.empty() ? "" : " (" + call + ")") + "\n";
+        if (s.kind == bundle::State::Kind::kFinal) {
+          // The end of a nested state machine: its block ends on the final's outcome.
+          std::string code;
+          int to = leave(level, s.outcome, &code, 0);
+          out_ += code + "      tcc_s = " + std::to_string(to) + "\n";
+          continue;
         }
-        out_ += "        tcc_s = " + std::to_string(target(tr.to)) + "\n      end\n";
+        if (s.kind == bundle::State::Kind::kDecision) {
+          // The decision follows the outcome of the state before it.
+          out_ +=
+              "      tcc_s = " + std::to_string(entry(level, s.otherwise, 0)) +
+              "\n      if tcc_r == 0:\n        tcc_s = " + std::to_string(entry(level, s.then, 0)) +
+              "\n      end\n";
+          continue;
+        }
+        Call(inst, s, call);
+        out_ += ExitCalls(s, "      ");
+        const model::AtomicSkill* atomic = in_.project->FindAtomicSkill(call);
+        std::vector<std::string> events =
+            atomic ? atomic->events : std::vector<std::string>{"done"};
+        if (s.kind == bundle::State::Kind::kBlock) events.clear();  // unsupported: halted
+        out_ += "      tcc_s = " + std::to_string(failure) + "\n";
+        for (size_t i = 0; i < events.size(); ++i) {
+          const bundle::Transition* tr = level.fsm->FindTransition(s.name, events[i]);
+          std::string code;
+          int to = 0;
+          if (tr) {
+            code = GripperCalls(tr->calls, "        ");
+            to = entry(level, tr->to, 0);
+          } else if (level.parent) {
+            std::string inner;
+            to = leave(level, events[i], &inner, 0);
+            for (size_t k = 0; k < inner.size();) {  // one level deeper (inside the if)
+              size_t e = inner.find('\n', k);
+              code += "  " + inner.substr(k, e - k + 1);
+              k = e + 1;
+            }
+          } else {
+            continue;
+          }
+          out_ += "      if tcc_r == " + std::to_string(i) + ":\n" + code +
+                  "        tcc_s = " + std::to_string(to) + "\n      end\n";
+        }
       }
     }
     if (!first_branch) out_ += "    end\n";
@@ -451,6 +547,25 @@ class ProgramWriter {
     }
   }
 
+  static std::string GripperCalls(const std::vector<bundle::Call>& calls,
+                                  const std::string& indent) {
+    std::string out;
+    for (const bundle::Call& c : calls) {
+      if (c.call != "gripper") continue;
+      auto action = c.args.find("action");
+      bool close = action != c.args.end() && action->second.text == "close";
+      out += indent + "tcc_gripper(" + (close ? "True" : "False") + ")\n";
+    }
+    return out;
+  }
+
+  // The exit handler: after the helper returns, however it ended (a protective stop halts the
+  // program before).
+  static std::string ExitCalls(const bundle::State& s, const std::string& indent) {
+    std::string out = GripperCalls(s.exit_calls, indent);
+    return out.empty() ? "" : indent + "# exit handler of " + s.name + "\n" + out;
+  }
+
   static std::vector<std::string> Strings(const std::set<int>& s) {
     std::vector<std::string> v;
     for (int i : s) v.push_back(std::to_string(i));
@@ -458,6 +573,14 @@ class ProgramWriter {
   }
 
   void Call(const model::TaskInstance& inst, const bundle::State& s, const std::string& name) {
+    if (s.kind == bundle::State::Kind::kBlock || HasOwnObservers(s)) {
+      diags_.Report(Severity::kNote, DiagCode::kStageNotAvailable, s.loc,
+                    "the URScript program stops at '" + inst.path + "/" + s.name +
+                        "': its own monitors and conditions have no URScript form (the bundle "
+                        "runs them in tcc-run)");
+      out_ += "      tcc_r = tcc_unsupported(\"observers of " + inst.path + "/" + s.name + "\")\n";
+      return;
+    }
     const model::AtomicSkill* a = in_.project->FindAtomicSkill(name);
     if (!a) {
       out_ += "      tcc_r = tcc_unsupported(\"command " + name + "\")\n";
@@ -504,7 +627,7 @@ class ProgramWriter {
     else if (a->name == "tool_change")
       call = "tcc_tool_change(" + c("station") + ")";
     else if (a->name == "wait_user")
-      call = "tcc_ask(" + Literal(Value::String(s.dialog)) + ")";
+      return Dialog(s, *a);
     else {
       if (!reported_.count(a->name)) {
         reported_.insert(a->name);
@@ -521,6 +644,27 @@ class ProgramWriter {
       call = "tcc_unsupported(\"run-time value in " + inst.path + "/" + s.name + "\")";
     }
     out_ += "      tcc_r = " + call + "\n";
+  }
+
+  // A dialog: the operator types the number of an answer; anything else is the default.
+  void Dialog(const bundle::State& s, const model::AtomicSkill& a) {
+    std::vector<std::string> choices = s.choices;
+    if (choices.empty()) choices = a.events;
+    std::string fallback = s.dialog_default.empty() ? "abort" : s.dialog_default;
+    std::vector<std::string> listed, tests;
+    int fallback_index = -1;
+    for (size_t i = 0; i < a.events.size(); ++i) {
+      if (std::find(choices.begin(), choices.end(), a.events[i]) == choices.end()) continue;
+      listed.push_back(std::to_string(i) + " = " + a.events[i]);
+      tests.push_back("tcc_r != " + std::to_string(i));
+      if (a.events[i] == fallback) fallback_index = static_cast<int>(i);
+    }
+    out_ += "      tcc_r = tcc_ask(" +
+            Literal(Value::String(s.dialog + " (" + Join(listed, ", ") + ")")) + ")\n";
+    if (!tests.empty() && fallback_index >= 0) {
+      out_ += "      if " + Join(tests, " and ") +
+              ":\n        tcc_r = " + std::to_string(fallback_index) + "\n      end\n";
+    }
   }
 
   const UrScriptInput& in_;

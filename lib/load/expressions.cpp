@@ -36,6 +36,10 @@ void ParseSkill(model::Skill& skill) {
     Parse(n.args);
     Parse(n.condition);
     for (model::ModelAction& a : n.model_actions) Parse(a.target);
+    for (model::TransitionCall& c : n.exit_calls) Parse(c.args);
+    for (model::MonitorDecl& m : n.monitors) Parse(m.args);
+    for (model::ConditionDecl& c : n.preconditions) Parse(c.expr);
+    for (model::ConditionDecl& c : n.postconditions) Parse(c.expr);
   }
   for (model::SkillTransition& t : skill.transitions) {
     for (model::TransitionCall& c : t.calls) Parse(c.args);

@@ -82,8 +82,11 @@ inline constexpr const char* kDeriveKeys[] = {"table", "key", "column"};
 inline constexpr const char* kTransitionTargetKeys[] = {"to", "calls", "configure"};
 inline constexpr const char* kTransitionCallKeys[] = {"call", "args"};
 inline constexpr const char* kSkillStateKeys[] = {
-    "kind", "call",    "args",          "next",    "exits",  "condition", "then",
-    "else", "outcome", "model_actions", "display", "layout", "transfer"};
+    "kind",     "call", "args",     "next",          "exits",          "condition",
+    "then",     "else", "outcome",  "model_actions", "display",        "layout",
+    "transfer", "exit", "monitors", "preconditions", "postconditions", "default"};
+/// A state's pre- or postcondition written as a mapping (a bare string is its condition).
+inline constexpr const char* kConditionKeys[] = {"condition", "outcome", "after", "description"};
 inline constexpr const char* kModelActionKeys[] = {"action", "model", "target"};
 inline constexpr const char* kSkillKeys[] = {"description", "display",     "keywords", "images",
                                              "files",       "initialize",  "params",   "models",

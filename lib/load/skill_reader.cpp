@@ -166,6 +166,102 @@ void ReadAttachments(const Node& node, std::vector<model::Attachment>* out,
   }
 }
 
+// `calls:` of a transition, `exit:` of a state: [{call, args}].
+void ReadCalls(const Node& node, std::string_view what, std::vector<model::TransitionCall>* out,
+               DiagnosticEngine& diags) {
+  if (!node.is_sequence()) {
+    diags.Report(DiagCode::kWrongType, node.loc,
+                 std::string(what) + " must be a list of {call, args}");
+    return;
+  }
+  for (const Node& c : node.items) {
+    MapReader cm(c, "call", kTransitionCallKeys, diags);
+    if (!cm.ok()) continue;
+    cm.ReportUnknownKeys();
+    model::TransitionCall call;
+    call.loc = c.loc;
+    const Node* name = cm.Required("call");
+    if (!name || !ReadString(*name, "call", &call.call, diags)) continue;
+    if (const Node* a = cm.Get("args"))
+      ReadArguments(*a, "args of call " + Quote(call.call), &call.args, diags);
+    out->push_back(std::move(call));
+  }
+}
+
+// A monitor: {event, kind, <setting>: <expression>...} (spec/bundle.md "monitor").
+bool ReadMonitorDecl(const Node& m, model::MonitorDecl* md, DiagnosticEngine& diags) {
+  if (!m.is_mapping()) {
+    diags.Report(DiagCode::kWrongType, m.loc, "a monitor is a mapping {event, kind, ...}");
+    return false;
+  }
+  md->loc = m.loc;
+  for (size_t k = 0; k < m.keys.size(); ++k) {
+    const std::string& key = m.keys[k].scalar;
+    if (key == "event") {
+      ReadString(m.items[k], "event", &md->event, diags);
+      md->event_loc = m.items[k].loc;
+    } else if (key == "kind") {
+      ReadString(m.items[k], "kind", &md->kind, diags);
+      md->kind_loc = m.items[k].loc;
+    } else {
+      model::Argument arg;
+      arg.name = key;
+      arg.loc = m.keys[k].loc;
+      if (ReadValueExpr(m.items[k], "monitor setting " + Quote(key), &arg.value, diags))
+        md->args.push_back(arg);
+    }
+  }
+  if (md->event.empty() || md->kind.empty()) {
+    diags.Report(DiagCode::kMissingField, m.loc, "a monitor needs an 'event' and a 'kind'");
+    return false;
+  }
+  return true;
+}
+
+// `preconditions:` / `postconditions:`: a list of conditions, each a bool expression or
+// {condition, outcome, after, description}.
+void ReadConditions(const Node& node, std::string_view what, std::vector<model::ConditionDecl>* out,
+                    DiagnosticEngine& diags) {
+  if (!node.is_sequence()) {
+    diags.Report(DiagCode::kWrongType, node.loc,
+                 std::string(what) + " must be a list of conditions ({condition, outcome})");
+    return;
+  }
+  for (const Node& item : node.items) {
+    model::ConditionDecl c;
+    c.loc = item.loc;
+    if (item.is_scalar()) {
+      if (ReadValueExpr(item, what, &c.expr, diags)) out->push_back(std::move(c));
+      continue;
+    }
+    MapReader cm(item, std::string(what).substr(0, what.size() - 1), kConditionKeys, diags);
+    if (!cm.ok()) continue;
+    cm.ReportUnknownKeys();
+    const Node* e = cm.Required("condition");
+    if (!e || !ReadValueExpr(*e, "condition", &c.expr, diags)) continue;
+    if (const Node* o = cm.Get("outcome")) {
+      ReadString(*o, "outcome", &c.outcome, diags);
+      c.outcome_loc = o->loc;
+    }
+    if (const Node* a = cm.Get("after")) {
+      std::vector<const Node*> items;
+      if (a->is_sequence()) {
+        for (const Node& i : a->items) items.push_back(&i);
+      } else {
+        items.push_back(a);
+      }
+      for (const Node* i : items) {
+        std::string name;
+        if (!ReadString(*i, "after", &name, diags)) continue;
+        c.after.push_back(name);
+        c.after_locs.push_back(i->loc);
+      }
+    }
+    if (const Node* d = cm.Get("description")) ReadString(*d, "description", &c.description, diags);
+    out->push_back(std::move(c));
+  }
+}
+
 bool ReadTransitionTarget(const Node& node, const std::string& from, const std::string& on,
                           std::vector<model::SkillTransition>* out, DiagnosticEngine& diags) {
   model::SkillTransition t;
@@ -181,24 +277,7 @@ bool ReadTransitionTarget(const Node& node, const std::string& from, const std::
     map.ReportUnknownKeys();
     const Node* to = map.Required("to");
     if (!to || !ReadString(*to, "to", &t.to, diags)) return false;
-    if (const Node* calls = map.Get("calls")) {
-      if (!calls->is_sequence()) {
-        diags.Report(DiagCode::kWrongType, calls->loc, "calls must be a list of {call, args}");
-      } else {
-        for (const Node& c : calls->items) {
-          MapReader cm(c, "call", kTransitionCallKeys, diags);
-          if (!cm.ok()) continue;
-          cm.ReportUnknownKeys();
-          model::TransitionCall call;
-          call.loc = c.loc;
-          const Node* name = cm.Required("call");
-          if (!name || !ReadString(*name, "call", &call.call, diags)) continue;
-          if (const Node* a = cm.Get("args"))
-            ReadArguments(*a, "args of call " + Quote(call.call), &call.args, diags);
-          t.calls.push_back(std::move(call));
-        }
-      }
-    }
+    if (const Node* calls = map.Get("calls")) ReadCalls(*calls, "calls", &t.calls, diags);
     if (const Node* cfg = map.Get("configure"))
       ReadArguments(*cfg, "configure", &t.configure, diags);
   }
@@ -279,6 +358,37 @@ void ReadSkillNode(const Node& key, const Node& node, model::Skill& skill,
         n.model_actions.push_back(std::move(ma));
       }
     }
+  }
+  // The action block around the activity (seed 004): only a call state has one.
+  static const char* kBlockKeys[] = {"exit", "monitors", "preconditions", "postconditions"};
+  for (const char* k : kBlockKeys) {
+    const Node* v = map.Get(k);
+    if (!v || n.kind == model::SkillNode::Kind::kCall) continue;
+    diags.Report(DiagCode::kInvalidValue, v->loc,
+                 Quote(k) + " belongs to a state with an activity ('call'); " + what +
+                     " is of kind " + Quote(kind));
+  }
+  if (n.kind == model::SkillNode::Kind::kCall) {
+    if (const Node* e = map.Get("exit")) ReadCalls(*e, "exit", &n.exit_calls, diags);
+    if (const Node* ms = map.Get("monitors")) {
+      if (!ms->is_sequence()) {
+        diags.Report(DiagCode::kWrongType, ms->loc,
+                     "monitors must be a list of {event, kind, ...}");
+      } else {
+        for (const Node& m : ms->items) {
+          model::MonitorDecl md;
+          if (ReadMonitorDecl(m, &md, diags)) n.monitors.push_back(std::move(md));
+        }
+      }
+    }
+    if (const Node* c = map.Get("preconditions"))
+      ReadConditions(*c, "preconditions", &n.preconditions, diags);
+    if (const Node* c = map.Get("postconditions"))
+      ReadConditions(*c, "postconditions", &n.postconditions, diags);
+  }
+  if (const Node* d = map.Get("default")) {
+    ReadString(*d, "default", &n.dialog_default, diags);
+    n.dialog_default_loc = d->loc;
   }
   if (const Node* next = map.Get("next"))
     ReadTransitionTarget(*next, n.name, "", &skill.transitions, diags);
@@ -458,30 +568,8 @@ void ReadAtomicSkills(const Node& node, model::Project& project, const LibraryCo
                      "monitors must be a list of {event, kind, ...}");
       } else {
         for (const Node& m : ms->items) {
-          if (!m.is_mapping()) {
-            diags.Report(DiagCode::kWrongType, m.loc, "a monitor is a mapping {event, kind, ...}");
-            continue;
-          }
           model::MonitorDecl md;
-          md.loc = m.loc;
-          for (size_t k = 0; k < m.keys.size(); ++k) {
-            const std::string& key = m.keys[k].scalar;
-            if (key == "event")
-              ReadString(m.items[k], "event", &md.event, diags);
-            else if (key == "kind")
-              ReadString(m.items[k], "kind", &md.kind, diags);
-            else {
-              model::Argument arg;
-              arg.name = key;
-              arg.loc = m.keys[k].loc;
-              if (ReadValueExpr(m.items[k], "monitor setting " + Quote(key), &arg.value, diags))
-                md.args.push_back(arg);
-            }
-          }
-          if (md.event.empty() || md.kind.empty()) {
-            diags.Report(DiagCode::kMissingField, m.loc, "a monitor needs an 'event' and a 'kind'");
-            continue;
-          }
+          if (!ReadMonitorDecl(m, &md, diags)) continue;
           if (std::find(a.events.begin(), a.events.end(), md.event) == a.events.end()) {
             diags.Report(DiagCode::kUnknownEvent, m.loc,
                          "monitor raises " + Quote(md.event) + ", which atomic skill " +

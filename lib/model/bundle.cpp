@@ -23,6 +23,20 @@ const Task* Bundle::FindTask(std::string_view name) const { return FindByName(ta
 const Tool* Bundle::FindTool(std::string_view name) const { return FindByName(tools, name); }
 const Param* Bundle::FindFlow(std::string_view name) const { return FindByName(flow, name); }
 
+const std::vector<RuntimeName>& RuntimeNames() {
+  using model::Type;
+  using model::ValueKind;
+  static const std::vector<RuntimeName> kNames = {
+      {"tcp", Type{ValueKind::kPose, {}, false}},
+      {"force", Type{ValueKind::kVec3, model::dim::kForce, false}},
+      {"torque", Type{ValueKind::kVec3, model::dim::kTorque, false}},
+      {"gripper_closed", Type{ValueKind::kBool, {}, false}},
+      {"holding", Type{ValueKind::kString, {}, false}},
+      {"time", Type{ValueKind::kScalar, model::dim::kTime, false}},
+      {"last_outcome", Type{ValueKind::kString, {}, false}}};
+  return kNames;
+}
+
 std::string_view MonitorKindName(Monitor::Kind kind) {
   switch (kind) {
     case Monitor::Kind::kReached:

@@ -1,9 +1,9 @@
 // PlanTransfers: the cell step by step. Each instance's state machine is followed along its
-// nominal path (the first exit of each state that does not end in a failure), so the tool's
-// pose is the goal of the last move, a closing gripper takes the task's part where it is and
-// an opening one leaves it (at its assembled pose, for an assembly task). Every state marked
-// `transfer` on that path is planned from the tool's pose to its goal with the gripper, the
-// wrist and the part held, against every other part where it is then.
+// nominal path (the first exit of each state that does not end in a failure, through nested
+// blocks), so the tool's pose is the goal of the last move, a closing gripper takes the task's
+// part where it is and an opening one leaves it (at its assembled pose, for an assembly task).
+// Every state marked `transfer` on that path is planned from the tool's pose to its goal with
+// the gripper, the wrist and the part held, against every other part where it is then.
 #include "tcc/motion/transfers.h"
 
 #include <algorithm>
@@ -43,10 +43,10 @@ const bundle::Transition* NominalExit(const bundle::Fsm& fsm, const std::string&
   return nullptr;
 }
 
-// The gripper action of a transition's calls: +1 close, -1 open, 0 none.
-int GripperAction(const bundle::Transition& t) {
+// The gripper action of a transition's or an exit handler's calls: +1 close, -1 open, 0 none.
+int GripperAction(const std::vector<bundle::Call>& calls) {
   int action = 0;
-  for (const bundle::Call& c : t.calls) {
+  for (const bundle::Call& c : calls) {
     auto a = c.args.find("action");
     if (c.call != "gripper" || a == c.args.end()) continue;
     action = a->second.text == "close" ? 1 : a->second.text == "open" ? -1 : action;
@@ -105,10 +105,24 @@ class Walker {
       if (part >= 0 && task && IsAssemblyTask(*task)) Put(part, project_.parts[part].pose);
       return;
     }
-    bundle::Fsm& fsm = *inst.fsm;
     task_reported_ = false;
     part_ = part;
     target_ = task && task->target && task->target->valid() ? task->target->part_index : -1;
+    Walk(inst, *inst.fsm, task, step, steps, 0);
+    // An assembly task leaves its part assembled and not held, whatever its state machine
+    // says (a press closes the gripper on the part and retracts); a hold keeps its part.
+    if (part >= 0 && task && IsAssemblyTask(*task)) {
+      Put(part, project_.parts[part].pose);
+      if (held_ == part) held_ = -1;
+    }
+  }
+
+  std::vector<Transfer> take() { return std::move(transfers_); }
+
+  // Follows \p fsm's nominal path; a block's nested state machine is its activity.
+  void Walk(model::TaskInstance& inst, bundle::Fsm& fsm, const model::Task* task, int step,
+            int steps, int depth) {
+    const int part = part_;
     std::string state = fsm.initial;
     // A state machine's nominal path visits each state once; the bound stops a loop.
     for (size_t n = 0; n <= fsm.states.size() && !state.empty(); ++n) {
@@ -118,9 +132,13 @@ class Walker {
       }
       if (!s || s->kind == bundle::State::Kind::kFinal) break;
       if (s->kind == bundle::State::Kind::kSkill) Activity(inst, *s, step, steps);
+      if (s->kind == bundle::State::Kind::kBlock && s->fsm && depth < 16)
+        Walk(inst, *s->fsm, task, step, steps, depth + 1);
       const bundle::Transition* exit = NominalExit(fsm, s->name);
       if (!exit) break;
-      int g = GripperAction(*exit);
+      // The exit handler's calls run before the transition's.
+      int g = GripperAction(s->exit_calls);
+      if (int t = GripperAction(exit->calls)) g = t;
       if (g > 0 && part >= 0 && held_ < 0) {
         held_ = part;
         grip_ = tcp_.Inverse() * poses_[part];
@@ -135,15 +153,7 @@ class Walker {
       }
       state = exit->to;
     }
-    // An assembly task leaves its part assembled and not held, whatever its state machine
-    // says (a press closes the gripper on the part and retracts); a hold keeps its part.
-    if (part >= 0 && task && IsAssemblyTask(*task)) {
-      Put(part, project_.parts[part].pose);
-      if (held_ == part) held_ = -1;
-    }
   }
-
-  std::vector<Transfer> take() { return std::move(transfers_); }
   void Place(int part, const Pose& pose) { Put(part, pose); }
   void SetTool(const Pose& tcp) { tcp_ = tcp; }
   const Pose& tool() const { return tcp_; }

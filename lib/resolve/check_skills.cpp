@@ -59,6 +59,7 @@ Callee FindCallee(const model::Project& project, std::string_view name) {
 std::vector<std::string> CalleeNames(const model::Project& project) {
   std::vector<std::string> names;
   for (const auto& a : project.atomic_skills) names.push_back(a.name);
+  for (const auto& s : project.skills) names.push_back(s.name);
   for (const auto& p : project.profiles) {
     for (const auto& c : p.commands) names.push_back(c.name);
   }
@@ -224,14 +225,20 @@ class SkillChecker {
                         "transfer (a move through free space, spec/motion.md)");
       ok_ = false;
     }
+    ok_ &= CheckActionBlock(skill_, n, project_, diags_);
     if (n.kind != SkillNode::Kind::kCall) return;
     Callee c = FindCallee(project_, n.call);
     if (!c.atomic && !c.command) {
+      if (const Skill* callee = CalledSkill(project_, n.call)) {
+        ok_ &= CheckSkillCall(skill_, n, *callee, project_, diags_);
+        return;
+      }
       std::string guess = ClosestMatch(n.call, CalleeNames(project_));
       Diagnostic& d = diags_.Report(
           DiagCode::kUnknownCommand, n.call_loc,
           "state " + Quote(n.name) + " calls " + Quote(n.call) +
-              ", which is neither an atomic skill nor a command of any controller profile" +
+              ", which is neither an atomic skill, a skill nor a command of any controller "
+              "profile" +
               (guess.empty() ? "" : "; did you mean " + Quote(guess) + "?"));
       if (!guess.empty()) d.fix = FixHint{n.call_loc, guess};
       ok_ = false;
@@ -333,16 +340,18 @@ class SkillChecker {
     const SkillNode* to = skill_.FindNode(t.to);
     if (from && from->kind == SkillNode::Kind::kCall && !t.on.empty() && !IsReserved(t.on)) {
       Callee c = FindCallee(project_, from->call);
-      if (c.atomic && std::find(c.atomic->events.begin(), c.atomic->events.end(), t.on) ==
-                          c.atomic->events.end()) {
-        std::string guess = ClosestMatch(t.on, c.atomic->events);
+      const Skill* callee = c.atomic || c.command ? nullptr : CalledSkill(project_, from->call);
+      std::vector<std::string> outcomes = StateOutcomes(project_, *from);
+      bool known = std::find(outcomes.begin(), outcomes.end(), t.on) != outcomes.end();
+      if ((c.atomic || callee) && !known) {
+        std::string guess = ClosestMatch(t.on, outcomes);
         diags_.Report(DiagCode::kUnknownEvent, t.loc,
-                      "state " + Quote(from->name) + " (" + Quote(c.atomic->name) +
-                          ") never raises " + Quote(t.on) + "; its events are " +
-                          Join(c.atomic->events, ", ") +
+                      "state " + Quote(from->name) + " (" + Quote(from->call) + ") never " +
+                          (c.atomic ? "raises " : "ends on ") + Quote(t.on) + "; its " +
+                          (c.atomic ? "events" : "outcomes") + " are " + Join(outcomes, ", ") +
                           (guess.empty() ? "" : " (did you mean " + Quote(guess) + "?)"));
         ok_ = false;
-      } else if (c.command) {
+      } else if (c.command && !known) {
         diags_.Report(
             DiagCode::kUnknownEvent, t.loc,
             "command " + Quote(c.command->name) +

@@ -23,6 +23,7 @@ bool CheckProgram(const model::Project& project, const ResolveOptions& options,
   if (project.workflow) ok &= CheckWorkflow(*project.workflow, project, diags);
   for (const model::Workflow& w : project.workflows) ok &= CheckWorkflow(w, project, diags);
   ok &= CheckSubworkflowCycles(project, diags);
+  ok &= CheckSkillCallCycles(project, diags);
   ok &= CheckRobotModels(project, diags);
   std::string profile = SelectedProfile(project, options);
   if (!project.FindProfile(profile)) {

@@ -1,13 +1,22 @@
 // The state machine of each task instance, as the runner will run it (spec/bundle.md "Tasks"):
 // every state's configuration, the monitors' settings, the transitions' calls and
 // reconfigurations and the decisions' conditions checked against the instance's parameters
-// and folded where they are known, residual run-time expressions where not.
+// and folded where they are known, residual run-time expressions where not. A state's action
+// block (exit calls, its own monitors, pre- and postconditions) is resolved the same way; a
+// state that calls another skill becomes a block with that skill's state machine, whose
+// parameters are bound to the call's arguments (in the instance's terms, so that what is left
+// for run time reads the instance's parameters only).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
 #include <set>
 
 #include "tcc/model/expr_lang.h"
 #include "tcc/support/number_format.h"
 #include "tcc/support/strings.h"
 
+#include "check_internal.h"
 #include "resolver.h"
 #include "scope.h"
 
@@ -18,23 +27,50 @@ namespace {
 using bundle::BValue;
 using model::Value;
 
+// A called skill's parameters as expressions in the task instance's terms (a literal, or what
+// is left for run time), and its output parameters as the instance parameters they write.
+using Bindings = std::map<std::string, std::shared_ptr<const model::Expr>>;
+using Outputs = std::map<std::string, std::string>;
+
+// Replaces the names \p b binds with their expressions.
+void Substitute(std::unique_ptr<model::Expr>& e, const Bindings& b) {
+  if (e->kind == model::Expr::Kind::kVariable) {
+    if (auto it = b.find(e->name); it != b.end()) {
+      e = it->second->Clone();
+      return;
+    }
+  }
+  for (auto& a : e->args) Substitute(a, b);
+}
+
+std::shared_ptr<const model::Expr> LiteralExpr(const Value& v) {
+  auto lit = std::make_shared<model::Expr>();
+  lit->kind = model::Expr::Kind::kLiteral;
+  lit->value = v;
+  lit->type = v.type;
+  return lit;
+}
+
 // An expression's value for the bundle: a folded constant, or the residual expression; neither
-// (written as null) after an error.
-BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Scope& symbols,
-                   model::Dialect dialect, DiagnosticEngine& diags, const std::string& what) {
+// (written as null) after an error. The text is checked in \p check and folded in \p fold,
+// with the names \p bindings binds (a called skill's parameters) replaced first.
+BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Scope& check,
+                   const Scope& fold, const Bindings* bindings, model::Dialect dialect,
+                   DiagnosticEngine& diags, const std::string& what) {
   if (text.literal) {
     Value c;
     if (model::CoerceValue(*text.literal, want, dialect, &c)) return BValue::Constant(c);
     return BValue::Constant(*text.literal);
   }
   // A string parameter takes text as is, unless it names a string symbol.
-  if (want.kind == model::ValueKind::kString && !IsStringReference(text, symbols))
+  if (want.kind == model::ValueKind::kString && !IsStringReference(text, check))
     return BValue::Constant(Value::String(text.text));
   // Types are not required here: the skill checks reported mismatches already; a constant is
   // coerced to the parameter's type below.
-  std::unique_ptr<model::Expr> e = CheckIn(text, symbols, dialect, nullptr, what, diags);
+  std::unique_ptr<model::Expr> e = CheckIn(text, check, dialect, nullptr, what, diags);
   if (!e) return BValue{};
-  std::optional<Value> v = model::FoldExpr(e, symbols.Lookup(), dialect);
+  if (bindings) Substitute(e, *bindings);
+  std::optional<Value> v = model::FoldExpr(e, fold.Lookup(), dialect);
   Value c;
   if (v && model::CoerceValue(*v, want, dialect, &c)) return BValue::Constant(c);
   if (v) {
@@ -45,6 +81,19 @@ BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const S
   BValue b = BValue::Expression(model::Type{want.kind, {}, false}, e->ToString());
   b.expr = std::move(e);  // the checked residual, which the URScript writer translates
   return b;
+}
+
+BValue ValueOrExpr(const model::ExprText& text, const model::Type& want, const Scope& symbols,
+                   model::Dialect dialect, DiagnosticEngine& diags, const std::string& what) {
+  return ValueOrExpr(text, want, symbols, symbols, nullptr, dialect, diags, what);
+}
+
+// A bool value as a condition's text: "true", "false" or the residual expression.
+BValue ConditionValue(const BValue& v) {
+  if (!v.constant) return v;
+  bool yes = v.constant->type.kind == model::ValueKind::kBool && v.constant->b;
+  return BValue::Expression(model::Type{model::ValueKind::kBool, {}, false},
+                            yes ? "true" : "false");
 }
 
 // The scope of a task instance: its resolved parameters (values; run-time ones as run-time).
@@ -136,15 +185,42 @@ bool MonitorKindOf(const std::string& name, bundle::Monitor::Kind* kind) {
   return false;
 }
 
+// Nested blocks deeper than this are not built (calls that recurse are reported by the checks;
+// the runner reads 16 levels).
+constexpr int kMaxCallDepth = 15;
+
 class TaskFsmBuilder {
  public:
+  /// The skill of a task instance.
   TaskFsmBuilder(const model::Project& project, const model::Skill& skill,
                  const model::TaskInstance& inst, DiagnosticEngine& diags)
       : project_(project),
         skill_(skill),
         diags_(diags),
         symbols_(InstanceSymbols(inst)),
-        dialect_(skill.teaching_dialect ? model::Dialect::kTeaching : model::Dialect::kTcc) {}
+        block_symbols_(&symbols_),
+        fold_(&block_symbols_),
+        dialect_(DialectOf(skill)) {
+    for (const bundle::RuntimeName& n : bundle::RuntimeNames()) {
+      if (!symbols_.Find(n.name))
+        block_symbols_.Add(n.name, model::Symbol{n.type, std::nullopt, true, "run-time value"});
+    }
+  }
+
+  /// A skill that a state of \p outer calls, with its parameters bound.
+  TaskFsmBuilder(const model::Skill& callee, const TaskFsmBuilder& outer, Bindings bindings,
+                 Outputs outputs)
+      : project_(outer.project_),
+        skill_(callee),
+        diags_(outer.diags_),
+        symbols_(SkillScope(callee, outer.project_)),
+        block_symbols_(BlockScope(callee, outer.project_)),
+        fold_(outer.fold_),
+        dialect_(DialectOf(callee)),
+        nested_(true),
+        bindings_(std::move(bindings)),
+        outputs_(std::move(outputs)),
+        depth_(outer.depth_ + 1) {}
 
   bundle::Fsm Build() {
     bundle::Fsm fsm;
@@ -167,24 +243,12 @@ class TaskFsmBuilder {
       out.from = t.from;
       out.to = Resolve(t.to);
       out.on = t.on.empty() ? DefaultEvent(*from) : t.on;
-      for (const model::TransitionCall& c : t.calls) {
-        const model::AtomicSkill* a = project_.FindAtomicSkill(c.call);
-        bundle::Call call;
-        call.call = c.call;
-        for (const model::Argument& arg : c.args) {
-          const model::ParamDecl* d = a ? a->FindParam(arg.name) : nullptr;
-          call.args[arg.name] =
-              CallArgOf(ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_, dialect_,
-                                    diags_, "argument " + Quote(arg.name)));
-        }
-        out.calls.push_back(std::move(call));
-      }
+      for (const model::TransitionCall& c : t.calls) out.calls.push_back(CallOf(c));
       const model::SkillNode* to = skill_.FindNode(t.to);
       const model::AtomicSkill* ta = to ? project_.FindAtomicSkill(to->call) : nullptr;
       for (const model::Argument& arg : t.configure) {
         const model::ParamDecl* d = ta ? ta->FindParam(arg.name) : nullptr;
-        out.configure[arg.name] = ValueOrExpr(arg.value, d ? d->type : model::Type{}, symbols_,
-                                              dialect_, diags_, Quote(arg.name));
+        out.configure[arg.name] = Eval(arg.value, d ? d->type : model::Type{}, Quote(arg.name));
       }
       fsm.transitions.push_back(std::move(out));
     }
@@ -192,6 +256,30 @@ class TaskFsmBuilder {
   }
 
  private:
+  // An expression of this skill (a configuration value, an argument) for the bundle.
+  BValue Eval(const model::ExprText& text, const model::Type& want, const std::string& what) {
+    return ValueOrExpr(text, want, symbols_, *fold_, nested_ ? &bindings_ : nullptr, dialect_,
+                       diags_, what);
+  }
+  // The same for a condition or a monitor setting, which may read the run-time names.
+  BValue EvalBlock(const model::ExprText& text, const model::Type& want, const std::string& what) {
+    return ValueOrExpr(text, want, block_symbols_, *fold_, nested_ ? &bindings_ : nullptr, dialect_,
+                       diags_, what);
+  }
+
+  bundle::Call CallOf(const model::TransitionCall& c) {
+    const model::AtomicSkill* a = project_.FindAtomicSkill(c.call);
+    bundle::Call call;
+    call.call = c.call;
+    call.loc = c.loc;
+    for (const model::Argument& arg : c.args) {
+      const model::ParamDecl* d = a ? a->FindParam(arg.name) : nullptr;
+      call.args[arg.name] =
+          CallArgOf(Eval(arg.value, d ? d->type : model::Type{}, "argument " + Quote(arg.name)));
+    }
+    return call;
+  }
+
   // A merge passes straight through: transitions into it go to its successor.
   std::string Resolve(const std::string& name, int depth = 0) const {
     const model::SkillNode* n = skill_.FindNode(name);
@@ -215,10 +303,26 @@ class TaskFsmBuilder {
     if (const model::AtomicSkill* a = project_.FindAtomicSkill(n.call)) {
       if (!a->events.empty()) return a->events.front();
     }
+    if (const model::Skill* callee = CalledSkill(project_, n.call)) {
+      std::vector<std::string> finals = FinalOutcomes(*callee);
+      if (!finals.empty() && std::find(finals.begin(), finals.end(), "success") == finals.end())
+        return finals.front();
+      return "success";
+    }
     return "done";
   }
 
+  // A state: its activity, then the action block around it.
   bundle::State State(const model::SkillNode& n) {
+    bundle::State s = Activity(n);
+    if (s.kind == bundle::State::Kind::kSkill || s.kind == bundle::State::Kind::kDialog ||
+        s.kind == bundle::State::Kind::kBlock) {
+      ActionBlock(n, &s);
+    }
+    return s;
+  }
+
+  bundle::State Activity(const model::SkillNode& n) {
     bundle::State s;
     s.name = n.name;
     s.loc = n.call_loc.line ? n.call_loc : n.loc;
@@ -230,7 +334,7 @@ class TaskFsmBuilder {
       case model::SkillNode::Kind::kDecision: {
         s.kind = bundle::State::Kind::kDecision;
         model::Type b{model::ValueKind::kBool, {}, false};
-        BValue c = ValueOrExpr(n.condition, b, symbols_, dialect_, diags_, "condition");
+        BValue c = Eval(n.condition, b, "condition");
         bool folded =
             c.constant && c.constant->type.kind == model::ValueKind::kBool && c.constant->b;
         s.condition = c.constant ? (folded ? "true" : "false") : c.expr_text;
@@ -245,11 +349,12 @@ class TaskFsmBuilder {
     }
     const model::AtomicSkill* atomic = project_.FindAtomicSkill(n.call);
     if (!atomic) {
+      if (const model::Skill* callee = CalledSkill(project_, n.call)) return Block(n, *callee, s);
       s.kind = bundle::State::Kind::kCommand;
       s.command = n.call;
       for (const model::Argument& a : n.args) {
-        s.config[a.name] = ValueOrExpr(a.value, model::Type{model::ValueKind::kScalar, {}, true},
-                                       symbols_, dialect_, diags_, Quote(a.name));
+        s.config[a.name] =
+            Eval(a.value, model::Type{model::ValueKind::kScalar, {}, true}, Quote(a.name));
       }
       return s;
     }
@@ -267,10 +372,11 @@ class TaskFsmBuilder {
       BValue v;
       if (p.output) {
         // The instance parameter the skill writes its result into.
-        v = BValue::Constant(Value::String(given ? given->value.text : p.name));
+        std::string into = given ? given->value.text : p.name;
+        if (auto it = outputs_.find(into); it != outputs_.end()) into = it->second;
+        v = BValue::Constant(Value::String(into));
       } else if (given) {
-        v = ValueOrExpr(given->value, p.type, symbols_, dialect_, diags_,
-                        "argument " + Quote(p.name) + " of state " + Quote(n.name));
+        v = Eval(given->value, p.type, "argument " + Quote(p.name) + " of state " + Quote(n.name));
       } else if (p.default_value) {
         v = ValueOrExpr(*p.default_value, p.type, config_symbols, model::Dialect::kTcc, diags_,
                         "default of " + Quote(p.name));
@@ -297,6 +403,233 @@ class TaskFsmBuilder {
           {a.kind == model::ModelAction::Kind::kAttach ? "attach" : "detach", a.model});
     }
     return s;
+  }
+
+  // A state that calls a skill: a block whose activity is that skill's state machine.
+  bundle::State Block(const model::SkillNode& n, const model::Skill& callee, bundle::State s) {
+    s.kind = bundle::State::Kind::kBlock;
+    s.fsm = std::make_shared<bundle::Fsm>();
+    if (depth_ >= kMaxCallDepth) return s;  // a cycle, reported by CheckSkillCallCycles
+    Bindings bindings;
+    Outputs outputs;
+    BindCall(n, callee, &bindings, &outputs);
+    TaskFsmBuilder inner(callee, *this, std::move(bindings), std::move(outputs));
+    *s.fsm = inner.Build();
+    for (const auto& a : n.model_actions) {
+      s.model_actions.push_back(
+          {a.kind == model::ModelAction::Kind::kAttach ? "attach" : "detach", a.model});
+    }
+    return s;
+  }
+
+  // An expression of this skill, typed \p want, in the instance's terms: a literal when it
+  // folds, else what is left for run time.
+  std::shared_ptr<const model::Expr> Bound(const model::ExprText& text, const model::Type& want,
+                                           const Scope& check, const Bindings* bindings,
+                                           model::Dialect dialect) {
+    DiagnosticEngine quiet;  // checked with the skills (CheckSkillCall, CheckSkill)
+    std::unique_ptr<model::Expr> e = CheckIn(text, check, dialect, &want, "argument", quiet);
+    if (!e) return nullptr;
+    if (bindings) Substitute(e, *bindings);
+    std::optional<Value> v = model::FoldExpr(e, fold_->Lookup(), dialect);
+    Value c;
+    if (v && model::CoerceValue(*v, want, dialect, &c)) return LiteralExpr(c);
+    return std::shared_ptr<const model::Expr>(std::move(e));
+  }
+
+  // The callee's parameters from the call's arguments, then its defaults and table lookups
+  // (which may read the others).
+  void BindCall(const model::SkillNode& n, const model::Skill& callee, Bindings* out,
+                Outputs* outs) {
+    std::vector<const model::ParamDecl*> todo;
+    for (const model::ParamDecl& p : callee.params) {
+      const model::Argument* given = nullptr;
+      for (const auto& a : n.args) {
+        if (a.name == p.name) given = &a;
+      }
+      if (p.output) {
+        std::string into = given ? given->value.text : p.name;
+        if (auto it = outputs_.find(into); it != outputs_.end()) into = it->second;
+        (*outs)[p.name] = into;
+        continue;
+      }
+      if (!given) {
+        todo.push_back(&p);
+        continue;
+      }
+      if (auto e =
+              Bound(given->value, p.type, symbols_, nested_ ? &bindings_ : nullptr, dialect_)) {
+        CheckRange(n, callee, p, *e, given->value.loc);
+        (*out)[p.name] = std::move(e);
+      }
+    }
+    Scope callee_scope = SkillScope(callee, project_);
+    model::Dialect callee_dialect = DialectOf(callee);
+    bool progress = true;
+    while (progress && !todo.empty()) {
+      progress = false;
+      for (auto it = todo.begin(); it != todo.end();) {
+        const model::ParamDecl& p = **it;
+        std::shared_ptr<const model::Expr> e;
+        bool ready = true;
+        if (p.default_value) {
+          DiagnosticEngine quiet;
+          std::unique_ptr<model::Expr> t =
+              CheckIn(*p.default_value, callee_scope, callee_dialect, &p.type, "default", quiet);
+          if (t) {
+            std::vector<std::string> names;
+            model::CollectNames(*t, &names);
+            for (const std::string& name : names) {
+              if (callee.FindParam(name) && !out->count(name)) ready = false;
+            }
+          }
+          if (ready && t) e = Bound(*p.default_value, p.type, callee_scope, out, callee_dialect);
+        } else if (p.derive) {
+          auto key = out->find(p.derive->key);
+          if (key == out->end()) {
+            ready = callee.FindParam(p.derive->key) == nullptr;
+          } else {
+            e = Derived(n, callee, p, *key->second);
+          }
+        }
+        if (!ready) {
+          ++it;
+          continue;
+        }
+        if (e) (*out)[p.name] = std::move(e);
+        it = todo.erase(it);
+        progress = true;
+      }
+    }
+  }
+
+  // A derived parameter of a called skill (seed 004 iii): the table's row the key names.
+  std::shared_ptr<const model::Expr> Derived(const model::SkillNode& n, const model::Skill& callee,
+                                             const model::ParamDecl& p, const model::Expr& key) {
+    const model::Table* table = project_.FindTable(p.derive->table);
+    if (!table || key.kind != model::Expr::Kind::kLiteral) return nullptr;
+    const Value& kv = key.value;
+    std::string row_key = kv.type.kind == model::ValueKind::kString ? kv.str : kv.ToString();
+    const model::TableRow* row = table->FindRow(row_key);
+    if (!row) {
+      std::vector<std::string> keys;
+      for (const auto& r : table->rows) keys.push_back(r.key);
+      SourceLoc at = n.call_loc;
+      for (const auto& a : n.args) {
+        if (a.name == p.derive->key) at = a.value.loc;
+      }
+      Diagnostic& d = diags_.Report(DiagCode::kMissingTableRow, at,
+                                    "table " + Quote(table->name) + " has no row " +
+                                        Quote(row_key) + " (state " + Quote(n.name) + " derives " +
+                                        Quote(p.name) + " of skill " + Quote(callee.name) +
+                                        " from it); rows: " + Join(keys, ", "));
+      d.notes.push_back({table->loc, "the table"});
+      return nullptr;
+    }
+    auto v = row->values.find(p.derive->column);
+    if (v == row->values.end()) return nullptr;
+    return LiteralExpr(p.type.kind == model::ValueKind::kInt
+                           ? Value::Int(std::lround(v->second))
+                           : Value::Scalar(v->second, p.type.dim));
+  }
+
+  void CheckRange(const model::SkillNode& n, const model::Skill& callee, const model::ParamDecl& p,
+                  const model::Expr& e, const SourceLoc& at) {
+    if (e.kind != model::Expr::Kind::kLiteral || e.value.type.kind != model::ValueKind::kScalar)
+      return;
+    double v = e.value.s;
+    if ((p.min && v < *p.min - 1e-12 * std::abs(*p.min)) ||
+        (p.max && v > *p.max + 1e-12 * std::abs(*p.max))) {
+      Diagnostic& d =
+          diags_.Report(DiagCode::kParamOutOfRange, at,
+                        Quote(p.name) + " of skill " + Quote(callee.name) + " called by state " +
+                            Quote(n.name) + " is " + FormatDouble(v) + " (SI), outside [" +
+                            (p.min ? FormatDouble(*p.min) : "-inf") + ", " +
+                            (p.max ? FormatDouble(*p.max) : "inf") + "]");
+      d.notes.push_back({p.loc, "the range is declared here"});
+    }
+  }
+
+  // The action block around the activity (seed 004): exit calls, the state's own monitors,
+  // pre- and postconditions.
+  void ActionBlock(const model::SkillNode& n, bundle::State* s) {
+    for (const model::TransitionCall& c : n.exit_calls) {
+      bundle::Call call = CallOf(c);
+      auto action = call.args.find("action");
+      if (action != call.args.end() && action->second.text != "open" &&
+          action->second.text != "close") {
+        SourceLoc at = c.loc;
+        for (const auto& a : c.args) {
+          if (a.name == "action") at = a.value.loc;
+        }
+        diags_.Report(DiagCode::kExitCallInvalid, at,
+                      "the exit handler of state " + Quote(n.name) +
+                          " calls the gripper with action " + Quote(action->second.text) +
+                          "; it is open or close");
+      }
+      s->exit_calls.push_back(std::move(call));
+    }
+    for (const model::MonitorDecl& m : n.monitors) s->monitors.push_back(StateMonitor(m, n));
+    const model::Type b{model::ValueKind::kBool, {}, false};
+    auto conditions = [&](const std::vector<model::ConditionDecl>& in, const char* fallback,
+                          const char* what, std::vector<bundle::Condition>* out) {
+      for (const model::ConditionDecl& c : in) {
+        bundle::Condition cond;
+        cond.expr = ConditionValue(EvalBlock(c.expr, b, what));
+        cond.expr.loc = c.expr.loc;
+        cond.outcome = c.outcome.empty() ? fallback : c.outcome;
+        cond.after = c.after;
+        cond.loc = c.loc;
+        out->push_back(std::move(cond));
+      }
+    };
+    conditions(n.preconditions, "precondition_failed", "precondition", &s->preconditions);
+    conditions(n.postconditions, "postcondition_failed", "postcondition", &s->postconditions);
+  }
+
+  // A monitor a state declares itself: its settings are expressions over the skill's
+  // parameters, constants by the time the program is compiled (a condition is evaluated while
+  // it runs).
+  bundle::Monitor StateMonitor(const model::MonitorDecl& m, const model::SkillNode& n) {
+    bundle::Monitor out;
+    out.event = m.event;
+    out.loc = m.loc;
+    if (!MonitorKindOf(m.kind, &out.kind)) return out;  // reported by CheckActionBlock
+    for (const model::Argument& a : m.args) {
+      if (a.name == "description") continue;
+      if (a.name == "expr") {
+        out.condition =
+            ConditionValue(EvalBlock(a.value, model::Type{model::ValueKind::kBool, {}, false},
+                                     "condition of monitor " + Quote(m.event)));
+        out.condition.loc = a.value.loc;
+        continue;
+      }
+      model::Type want = a.name == "axis"    ? model::Type{model::ValueKind::kVec3, {}, true}
+                         : a.name == "state" ? model::Type{model::ValueKind::kString, {}, false}
+                                             : model::Type{model::ValueKind::kScalar, {}, true};
+      BValue v = EvalBlock(a.value, want, "monitor setting " + Quote(a.name));
+      if (!v.constant && v.expr_text.empty()) continue;  // reported
+      if (!SetMonitorField(a.name, v, &out)) {
+        diags_.Report(DiagCode::kMonitorInvalid, a.value.loc,
+                      "monitor setting " + Quote(a.name) + " of state " + Quote(n.name) +
+                          " must be known when the program is compiled, but " +
+                          Quote(a.value.text) + " is known only while it runs");
+      }
+    }
+    if (out.kind == bundle::Monitor::Kind::kGripper) {
+      if (out.gripper_state == "close") out.gripper_state = "closed";
+      if (out.gripper_state != "open" && out.gripper_state != "closed" &&
+          out.gripper_state != "failed") {
+        SourceLoc at = m.loc;
+        for (const auto& a : m.args) {
+          if (a.name == "state") at = a.value.loc;
+        }
+        diags_.Report(
+            DiagCode::kMonitorInvalid, at,
+            "a gripper monitor's state is open, closed or failed, not " + Quote(out.gripper_state));
+      }
+    }
+    return out;
   }
 
   // A monitor's settings are constants (the runner reads numbers, a unit axis, a gripper state).
@@ -370,25 +703,36 @@ class TaskFsmBuilder {
     return true;
   }
 
-  // A wait_user state is a dialog: the question, answered continue, repeat or abort.
+  // A wait_user state is a dialog: the question, the answers it offers (the events it has an
+  // exit for, and abort) and the one --auto gives (abort unless the skill says otherwise).
   bundle::State Dialog(const model::SkillNode& n, bundle::State s) {
     s.kind = bundle::State::Kind::kDialog;
     s.dialog = "continue?";
     for (const model::Argument& a : n.args) {
       if (a.name != "message") continue;
-      BValue v = ValueOrExpr(a.value, model::Type{model::ValueKind::kString, {}, false}, symbols_,
-                             dialect_, diags_, "argument 'message'");
+      BValue v =
+          Eval(a.value, model::Type{model::ValueKind::kString, {}, false}, "argument 'message'");
       bool text = v.constant && v.constant->type.kind == model::ValueKind::kString;
       s.dialog = text ? v.constant->str : a.value.text;
     }
+    s.choices = DialogChoices(project_, skill_, n);
+    s.dialog_default = n.dialog_default.empty() ? "abort" : n.dialog_default;
     return s;
   }
 
   const model::Project& project_;
   const model::Skill& skill_;
   DiagnosticEngine& diags_;
+  // Names the skill's expressions may use (a called skill's: its own parameters, bound), and
+  // with the run-time names for conditions and monitors; fold_ is the instance's.
   Scope symbols_;
+  Scope block_symbols_;
+  const Scope* fold_;
   model::Dialect dialect_;
+  bool nested_ = false;
+  Bindings bindings_;
+  Outputs outputs_;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -14,6 +14,10 @@ void CheckProfileSupport(ResolverState& s, const model::Skill& skill) {
   for (const model::SkillNode& n : skill.nodes) {
     if (n.kind != model::SkillNode::Kind::kCall) continue;
     if (s.profile->Implements(n.call) || s.profile->FindCommand(n.call)) continue;
+    if (const model::Skill* callee = CalledSkill(s.project, n.call)) {
+      CheckProfileSupport(s, *callee);  // a nested block runs the callee's calls
+      continue;
+    }
     if (!s.project.FindAtomicSkill(n.call) && ProfilesWith(s.project, n.call).empty())
       continue;  // reported by the checks
     std::vector<std::string> have = ProfilesWith(s.project, n.call);

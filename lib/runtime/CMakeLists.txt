@@ -5,6 +5,7 @@ tcc_add_library(runtime
   SOURCES
     bundle_check.cpp
     bundle_read.cpp
+    call_observers.cpp
     fsm_read.cpp
     node_read.cpp
     operator.cpp

@@ -211,7 +211,7 @@ class Checker {
     }
     if (from.kind == State::Kind::kBlock || IsReserved(t.on)) return;
     std::vector<std::string> outcomes;
-    if (from.kind == State::Kind::kDialog) outcomes = DialogOutcomes();
+    if (from.kind == State::Kind::kDialog) outcomes = DialogChoices(from);
     if (const SkillInfo* info = FindAtomicSkill(from.skill)) {
       outcomes = info->outcomes;
       if (info->moves) outcomes.push_back("collision");
@@ -248,6 +248,7 @@ class Checker {
     for (Condition& c : s.preconditions) CheckExpr(c.expr, scope);
     for (Condition& c : s.postconditions) CheckExpr(c.expr, scope);
     CheckCalls(s.exit_calls);
+    if (s.kind == State::Kind::kDialog) CheckDialog(s);
     if (s.kind == State::Kind::kBlock && s.fsm) {
       CheckFsm(task, *s.fsm, scope);
       return;
@@ -335,6 +336,25 @@ class Checker {
                   Names(task.params));
     } else if (s.skill == "tool_change" && key == "tool" && !b_.FindTool(str)) {
       UnknownName(DiagCode::kBundleUnknownReference, v.loc, "tool", str, Names(b_.tools));
+    }
+  }
+
+  // A dialog's answers are dialog outcomes, and its default one of them.
+  void CheckDialog(const State& s) {
+    const std::vector<std::string>& all = DialogOutcomes();
+    for (const std::string& c : s.choices) {
+      if (std::find(all.begin(), all.end(), c) == all.end()) {
+        r_.Report(DiagCode::kBundleInvalidValue, s.loc,
+                  "dialog " + Quote(s.name) + " offers " + Quote(c) + "; a dialog's answers are " +
+                      Join(all, ", "));
+      }
+    }
+    std::vector<std::string> choices = DialogChoices(s);
+    if (!s.dialog_default.empty() &&
+        std::find(choices.begin(), choices.end(), s.dialog_default) == choices.end()) {
+      r_.Report(DiagCode::kBundleInvalidValue, s.loc,
+                "the default answer " + Quote(s.dialog_default) + " of dialog " + Quote(s.name) +
+                    " is not one of its choices " + Join(choices, ", "));
     }
   }
 

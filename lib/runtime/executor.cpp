@@ -240,6 +240,7 @@ Outcome Executor::RunFsm(const Fsm& fsm, const std::string& parent) {
     if (!t) return o;
     Outcome failed;
     if (!FollowTransition(fsm, *t, parent, &failed)) {
+      if (failed.preempt_level >= 0) return failed;  // an enclosing block's observer fired
       // A failed call ends the source state on `aborted`, which may itself be wired.
       const Transition* on_abort = fsm.FindTransition(state->name, kAborted);
       if (!on_abort || on_abort == t) return failed;
@@ -260,9 +261,14 @@ bool Executor::FollowTransition(const Fsm& fsm, const Transition& t, const std::
            .Text("on", t.on)
            .Text("to", t.to));
   for (const Call& c : t.calls) {
-    std::string result = RunCall(c, parent + "/" + t.from);
+    std::string result = RunCall(c, parent + "/" + t.from, /*observed=*/true);
     if (result == "interrupted" && pending_abort_) {
       *failed = *pending_abort_;
+      return false;
+    }
+    if (result == "preempted" && call_preempt_) {
+      *failed = *call_preempt_;
+      call_preempt_.reset();
       return false;
     }
     if (result != "done") {
@@ -286,7 +292,7 @@ long Executor::TaskHand() {
                                                 : static_cast<long>(v->AsNumber().value_or(0));
 }
 
-std::string Executor::RunCall(const Call& call, const std::string& path) {
+std::string Executor::RunCall(const Call& call, const std::string& path, bool observed) {
   Activity a;
   a.path = path;
   a.task = task_ ? task_->name : "";
@@ -315,6 +321,11 @@ std::string Executor::RunCall(const Call& call, const std::string& path) {
     }
     StepResult step = backend_.Step();
     Sample();
+    if (std::optional<Outcome> o = observed ? ObserveCall(path) : std::nullopt) {
+      if (o->preempt_level >= 0) call_preempt_ = o;
+      result = o->preempt_level >= 0 ? "preempted" : o->name + ": " + o->reason;
+      break;
+    }
     if (!step.running()) {
       result = step.outcome;
       break;

@@ -59,7 +59,10 @@ class Executor {
   Outcome RunDialog(const State& s, const std::string& path, const std::string& question);
   bool FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent,
                         Outcome* failed);
-  std::string RunCall(const Call& call, const std::string& path);
+  /// A transition's or an exit handler's call. \p observed: the enclosing blocks' observers and
+  /// the safety observers stay on while it runs (a transition's calls; call_observers.cpp).
+  std::string RunCall(const Call& call, const std::string& path, bool observed = false);
+  std::optional<Outcome> ObserveCall(const std::string& path);
   /// The task's `hand` parameter (which arm), 0 when it has none.
   long TaskHand();
   bool EvaluateConfig(const State& s, const Config* overrides,
@@ -111,6 +114,7 @@ class Executor {
   size_t injected_timeout_level_ = 0;
   double dropout_since_ = -1;
   std::optional<Outcome> pending_abort_;  // an abort that arrived while a call ran
+  std::optional<Outcome> call_preempt_;   // an enclosing observer that fired while a call ran
   // Teach-in.
   std::set<std::string> taught_keys_;
   std::vector<TaughtValue> taught_;

@@ -188,8 +188,9 @@ Outcome Executor::RunDialog(const State& s, const std::string& path, const std::
   q.kind = Question::Kind::kDialog;
   q.path = path;
   q.text = question;
-  q.choices = s.kind == State::Kind::kDialog ? DialogOutcomes()
+  q.choices = s.kind == State::Kind::kDialog ? DialogChoices(s)
                                              : std::vector<std::string>{"continue", "abort"};
+  q.default_choice = s.kind == State::Kind::kDialog ? DialogDefault(s) : "abort";
   Answer a = Ask(q);
   if (!a.error.empty()) return AbortRun(a.error);
   Emit(Event(now(), "dialog")

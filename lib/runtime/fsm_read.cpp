@@ -39,11 +39,12 @@ void BundleReader::Fsm(const Node& n, runtime::Fsm* f, int depth) const {
 }
 
 void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
-  ObjReader o(r_, n,
-              {"name",      "kind",        "skill",         "config",        "monitors",
-               "outcome",   "dialog",      "exit",          "preconditions", "postconditions",
-               "fsm",       "description", "model_actions", "command",       "args",
-               "condition", "then",        "else",          "transfer",      "via"});
+  ObjReader o(
+      r_, n,
+      {"name",          "kind",    "skill",         "config",         "monitors", "outcome",
+       "dialog",        "exit",    "preconditions", "postconditions", "fsm",      "description",
+       "model_actions", "command", "args",          "condition",      "then",     "else",
+       "transfer",      "via",     "choices",       "default"});
   if (!o.ok()) return;
   s->loc = n.loc;
   if (const Node* v = o.Required("name")) r_.Name(*v, &s->name);
@@ -56,6 +57,8 @@ void BundleReader::State(const Node& n, runtime::State* s, int depth) const {
   } else if (kind == "dialog") {
     s->kind = State::Kind::kDialog;
     if (const Node* v = o.Required("dialog")) r_.String(*v, &s->dialog);
+    if (const Node* v = o.Get("choices")) r_.StringList(*v, &s->choices);
+    if (const Node* v = o.Get("default")) r_.Name(*v, &s->dialog_default);
   } else if (kind == "final") {
     s->kind = State::Kind::kFinal;
     s->outcome = "success";

@@ -30,7 +30,8 @@ Answer AutoOperator::Ask(const Question& q) {
   a.by = "auto";
   switch (q.kind) {
     case Question::Kind::kDialog:
-      a.choice = "continue";
+      // The dialog's safe default, not "continue": a screw that never tightened is no success.
+      a.choice = q.default_choice.empty() ? "abort" : q.default_choice;
       break;
     case Question::Kind::kTrial:
       a.choice = "yes";

@@ -36,13 +36,8 @@ std::vector<std::string> SymbolTable::Names() const {
 }
 
 void AddRuntimeSymbols(const Bundle& bundle, SymbolTable* t) {
-  Add(t, "tcp", Of(ValueKind::kPose), "run-time value");
-  Add(t, "force", Of(ValueKind::kVec3, model::dim::kForce), "run-time value");
-  Add(t, "torque", Of(ValueKind::kVec3, model::dim::kTorque), "run-time value");
-  Add(t, "gripper_closed", Of(ValueKind::kBool), "run-time value");
-  Add(t, "holding", Of(ValueKind::kString), "run-time value");
-  Add(t, "time", Of(ValueKind::kScalar, model::dim::kTime), "run-time value");
-  Add(t, "last_outcome", Of(ValueKind::kString), "run-time value");
+  for (const bundle::RuntimeName& n : bundle::RuntimeNames())
+    Add(t, n.name, n.type, "run-time value");
   for (const Part& p : bundle.parts) {
     for (const char* what : {"pose", "start", "assembled"}) {
       Add(t, p.name + "." + what, Of(ValueKind::kPose), "part pose");

@@ -136,4 +136,12 @@ const std::vector<std::string>& DialogOutcomes() {
   return kOutcomes;
 }
 
+std::vector<std::string> DialogChoices(const State& dialog) {
+  return dialog.choices.empty() ? DialogOutcomes() : dialog.choices;
+}
+
+std::string DialogDefault(const State& dialog) {
+  return dialog.dialog_default.empty() ? "abort" : dialog.dialog_default;
+}
+
 }  // namespace tcc::runtime

@@ -26,6 +26,7 @@ BUILTINS = {
     "sleep": (1, 1, set()),
     "textmsg": (1, 2, set()),
     "popup": (1, 5, {"title", "warning", "error", "blocking"}),
+    "request_integer_from_primary_client": (1, 1, set()),
     "get_actual_tcp_pose": (0, 0, set()),
     "point_dist": (2, 2, set()),
     "pose_trans": (2, 2, set()),

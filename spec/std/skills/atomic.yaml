@@ -107,12 +107,16 @@ atomic_skills:
       - {event: failed, kind: failed}
 
   wait_user:
-    description: Wait for the operator to confirm (or abort).
+    description: >-
+      Ask the operator: continue, repeat or abort (seed 004's user dialog). The state offers the
+      answers it has an exit for, and abort; `tcc-run --auto` gives the state's `default`
+      (abort unless the skill says otherwise).
     params:
       message: {type: string, set: primary}
-    events: [continue, abort]
+    events: [continue, repeat, abort]
     monitors:
       - {event: continue, kind: answer, answer: "\"continue\""}
+      - {event: repeat, kind: answer, answer: "\"repeat\""}
       - {event: abort, kind: answer, answer: "\"abort\""}
 
   recognize:

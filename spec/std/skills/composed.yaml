@@ -34,6 +34,14 @@ skills:
       speed: {type: scalar, unit: m/s, set: secondary, default: 0.25 m/s}
       approach_speed: {type: scalar, unit: m/s, set: secondary, default: 0.02 m/s}
       insert_timeout: {type: scalar, unit: s, set: secondary, default: 20 s}
+      on_failure:
+        type: string
+        set: secondary
+        default: open
+        description: >-
+          what the gripper does when the insertion ends without the part inserted (a jam, a force
+          above the limit, an abort): open (the default: the part stays at the hole, which holds
+          it, and the arm is free to move away) or close (keep holding it)
       tool: {type: pose, set: internal, default: "pose([0, 0, 0], [180 deg, 0, 0])"}
     states:
       pregrasp:
@@ -66,6 +74,8 @@ skills:
           speed: approach_speed
           force_threshold: contact_force
         exits: {contact: insert, reached: insert, timeout: failed}
+      # The exit handler runs however the insertion ends (force mode ends with it): the gripper
+      # does what on_failure says; an inserted part is released on the way to retreat anyway.
       insert:
         call: cylinder_insert
         args:
@@ -74,6 +84,7 @@ skills:
           dither_amplitude: dither_amplitude
           insertion_length: insertion_length
           timeout: insert_timeout
+        exit: [{call: gripper, args: {action: on_failure}}]
         exits:
           inserted: {to: retreat, calls: [{call: gripper, args: {action: open}}]}
           timeout: failed
@@ -214,10 +225,13 @@ skills:
         call: screw_in
         args: {task_frame: task_frame, torque: torque, speed: speed_rpm, timeout: timeout}
         exits: {tightened: retract, timeout: ask}
+      # Seed 004: a timeout asks the operator; repeat drives again (a new timeout), continue
+      # takes the screw as it is, abort fails the task. Unattended (tcc-run --auto) it aborts:
+      # a screw that never tightened is no success.
       ask:
         call: wait_user
-        args: {message: "the screw did not tighten in time: continue, or abort"}
-        exits: {continue: retract, abort: failed}
+        args: {message: "the screw did not tighten in time: continue, repeat or abort?"}
+        exits: {continue: retract, repeat: drive, abort: failed}
       retract:
         call: move_cartesian
         args: {goal: "along_z(task_frame, approach) * tool", speed: speed}

@@ -26,6 +26,15 @@ namespace tcc::bundle {
 inline constexpr const char* kAborted = "aborted";
 inline constexpr const char* kPreempted = "preempted";
 
+/// The names a run-time expression may read besides the task's parameters, the flow
+/// parameters and the parts' poses (spec/expressions.md "Run-time names"): what the runner
+/// senses. Conditions and condition monitors of a skill's states may use them.
+struct RuntimeName {
+  const char* name;
+  model::Type type;
+};
+const std::vector<RuntimeName>& RuntimeNames();
+
 /// A configuration, parameter or condition value: a typed constant, or a run-time expression
 /// (parsed and checked when the bundle is validated, evaluated when the state is entered).
 /// Neither (an expression that did not compile) is written as null.
@@ -134,8 +143,12 @@ struct State {
   Config config;      // kSkill: the atomic skill's configuration; kCommand: its arguments
   std::vector<Monitor> monitors;
   std::vector<ModelAction> model_actions;
-  std::string outcome;                     // kFinal
-  std::string dialog;                      // kDialog: the question
+  std::string outcome;  // kFinal
+  std::string dialog;   // kDialog: the question
+  /// kDialog: the answers offered, each an outcome (empty: continue, repeat, abort), and the
+  /// one tcc-run --auto gives (empty: abort).
+  std::vector<std::string> choices;
+  std::string dialog_default;
   std::string command;                     // kCommand: the controller command
   std::string condition, then, otherwise;  // kDecision: a bool expression and the two targets
   std::vector<Call> exit_calls;

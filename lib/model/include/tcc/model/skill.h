@@ -60,6 +60,7 @@ struct MonitorDecl {
   std::string kind;  // reached, force_above, torque_above, depth_reached, timeout, collision, ...
   std::vector<Argument> args;
   SourceLoc loc;
+  SourceLoc event_loc, kind_loc;  // of the values, for diagnostics
 };
 
 /// An atomic skill: a controller-level behaviour with configuration and events.
@@ -108,6 +109,30 @@ struct ModelAction {
   SourceLoc loc;
 };
 
+/// A function call on a transition or in a state's exit handler (the gripper):
+/// `{call: gripper, args: {action: close}}`.
+struct TransitionCall {
+  std::string call;
+  std::vector<Argument> args;
+  SourceLoc loc;
+};
+
+/// A state's pre- or postcondition (seed 004, spec/skills.md "Action blocks"): a bool
+/// expression over the skill's parameters and the run-time names; when false the state ends on
+/// `outcome` (default precondition_failed / postcondition_failed). A postcondition is checked
+/// after the outcomes in `after` (default: every one that is not reserved).
+struct ConditionDecl {
+  ExprText expr;
+  std::string outcome;
+  SourceLoc outcome_loc;
+  std::vector<std::string> after;
+  std::vector<SourceLoc> after_locs;
+  std::string description;
+  SourceLoc loc;
+};
+
+/// A call state's activity is an atomic skill, a controller command, or another skill (a
+/// composed skill calling a composed skill: a nested action block, seed 004 Fig. 3).
 struct SkillNode {
   enum class Kind { kInitial, kFinal, kCall, kDecision, kMerge };
   std::string name;
@@ -124,13 +149,15 @@ struct SkillNode {
   bool transfer = false;
   std::string display_name;
   std::vector<double> layout;  // editor position (kept for teachingPlugin round trips)
-};
-
-/// A function call on a transition (gripper, tool): `{call: gripper, args: {close: true}}`.
-struct TransitionCall {
-  std::string call;
-  std::vector<Argument> args;
-  SourceLoc loc;
+  // The action block around the activity (seed 004): its exit handler's calls (run however the
+  // state ends), its own condition observers (each event an outcome of the state), and its
+  // pre- and postconditions.
+  std::vector<TransitionCall> exit_calls;
+  std::vector<MonitorDecl> monitors;
+  std::vector<ConditionDecl> preconditions, postconditions;
+  /// A wait_user state: the answer tcc-run --auto gives (empty: abort).
+  std::string dialog_default;
+  SourceLoc dialog_default_loc;
 };
 
 struct SkillTransition {

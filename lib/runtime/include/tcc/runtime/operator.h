@@ -28,6 +28,9 @@ struct Question {
   std::string path;  // the state that asks
   std::string text;  // the question as shown
   std::vector<std::string> choices;
+  /// kDialog: the safe answer the skill declares (spec/bundle.md `default`), which --auto
+  /// gives: one of the choices.
+  std::string default_choice;
   // kTeach:
   std::string param;
   std::string task;
@@ -52,8 +55,9 @@ class Operator {
   virtual bool PauseRequested(double /*time*/, std::string_view /*path*/) { return false; }
 };
 
-/// --auto: dialogs continue, trials work, pauses resume, steps step; a teach question keeps
-/// the parameter's current value (an error when it has none).
+/// --auto: dialogs take their declared safe default (abort unless the skill says otherwise),
+/// trials work, pauses resume, steps step; a teach question keeps the parameter's current
+/// value (an error when it has none).
 class AutoOperator : public Operator {
  public:
   Answer Ask(const Question& question) override;

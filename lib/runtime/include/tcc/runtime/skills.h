@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tcc/model/value.h"
+#include "tcc/runtime/bundle.h"
 
 namespace tcc::runtime {
 
@@ -36,5 +37,9 @@ std::vector<std::string> AtomicSkillNames();
 
 /// The outcomes of a dialog state.
 const std::vector<std::string>& DialogOutcomes();
+/// The answers a dialog state offers (its `choices`, or every dialog outcome) and the one
+/// --auto gives (its `default`, or abort).
+std::vector<std::string> DialogChoices(const State& dialog);
+std::string DialogDefault(const State& dialog);
 
 }  // namespace tcc::runtime
