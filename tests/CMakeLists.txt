@@ -110,6 +110,7 @@ add_test(NAME "teaching: export writes YAML as PyYAML does" COMMAND ${TCC_PY} ${
 set_tests_properties("teaching: round trip of the plugin's files" PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties("schema: examples validate" "cli: exit codes and help" PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 tcc_unit_test(runtime
+  unit/runtime/blocks_test.cpp
   unit/runtime/bundle_test.cpp
   unit/runtime/bundle_roundtrip_test.cpp
   unit/runtime/semantics_test.cpp

@@ -182,6 +182,7 @@ void ReadCalls(const Node& node, std::string_view what, std::vector<model::Trans
     call.loc = c.loc;
     const Node* name = cm.Required("call");
     if (!name || !ReadString(*name, "call", &call.call, diags)) continue;
+    call.loc = name->loc;  // errors about the call point at what it calls
     if (const Node* a = cm.Get("args"))
       ReadArguments(*a, "args of call " + Quote(call.call), &call.args, diags);
     out->push_back(std::move(call));

@@ -334,10 +334,14 @@ class BlockChecker {
     };
     for (const model::MonitorDecl& m : n_.monitors)
       check(m.event, m.event_loc.valid() ? m.event_loc : m.loc, "monitor " + Quote(m.event));
-    for (const model::ConditionDecl& c : n_.preconditions)
-      check(c.outcome.empty() ? "precondition_failed" : c.outcome, c.loc, "a precondition");
-    for (const model::ConditionDecl& c : n_.postconditions)
-      check(c.outcome.empty() ? "postcondition_failed" : c.outcome, c.loc, "a postcondition");
+    for (const model::ConditionDecl& c : n_.preconditions) {
+      check(c.outcome.empty() ? "precondition_failed" : c.outcome,
+            c.outcome_loc.valid() ? c.outcome_loc : c.loc, "a precondition");
+    }
+    for (const model::ConditionDecl& c : n_.postconditions) {
+      check(c.outcome.empty() ? "postcondition_failed" : c.outcome,
+            c.outcome_loc.valid() ? c.outcome_loc : c.loc, "a postcondition");
+    }
   }
 
   const Skill& skill_;

@@ -604,9 +604,13 @@ class TaskFsmBuilder {
         out.condition.loc = a.value.loc;
         continue;
       }
+      model::Dimension dim = a.name == "seconds"                               ? model::dim::kTime
+                             : a.name != "threshold"                           ? model::dim::kLength
+                             : out.kind == bundle::Monitor::Kind::kTorqueAbove ? model::dim::kTorque
+                                                                               : model::dim::kForce;
       model::Type want = a.name == "axis"    ? model::Type{model::ValueKind::kVec3, {}, true}
                          : a.name == "state" ? model::Type{model::ValueKind::kString, {}, false}
-                                             : model::Type{model::ValueKind::kScalar, {}, true};
+                                             : model::Type{model::ValueKind::kScalar, dim, false};
       BValue v = EvalBlock(a.value, want, "monitor setting " + Quote(a.name));
       if (!v.constant && v.expr_text.empty()) continue;  // reported
       if (!SetMonitorField(a.name, v, &out)) {

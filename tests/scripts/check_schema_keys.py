@@ -43,6 +43,8 @@ PAIRS = [
      "/definitions/transitionTarget/oneOf/1/properties/calls/items"),
     (["kSkillStateKeys"], "workflow", "/definitions/skillState"),
     (["kModelActionKeys"], "workflow", "/definitions/skillState/properties/model_actions/items"),
+    # A state's pre- or postcondition: an expression or {condition, outcome, after, description}.
+    (["kConditionKeys"], "workflow", "/definitions/stateCondition"),
     (["kSkillKeys"], "workflow", "/definitions/skill"),
     (["kSkillModelKeys"], "workflow", "/definitions/skill/properties/models/additionalProperties"),
     (["kSkillTransitionKeys"], "workflow", "/definitions/skill/properties/transitions/items"),

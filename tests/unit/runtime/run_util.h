@@ -29,7 +29,9 @@ inline std::string TempFile(const std::string& text, const char* ext) {
   return path;
 }
 
+/// \p rel in tests/runtime/bundles, or \p rel itself when it is absolute (a compiled one).
 inline std::string BundlePath(const std::string& rel) {
+  if (!rel.empty() && rel.front() == '/') return rel;
   return std::string(TCC_SOURCE_DIR) + "/tests/runtime/bundles/" + rel;
 }
 

@@ -99,10 +99,22 @@ TEST_CASE("semantics: pre- and postconditions are checked", "[runtime][semantics
 }
 
 TEST_CASE("semantics: user dialogs continue, repeat and abort", "[runtime][semantics]") {
-  SECTION("auto continues") {
+  SECTION("auto gives the dialog's declared default (continue here)") {
     auto run = RunBundle("rules/dialog.json");
     CHECK(run->result.success);
-    CHECK(run->Of("dialog").size() == 1);
+    REQUIRE(run->Of("dialog").size() == 1);
+    CHECK(run->Of("dialog")[0]->Get("answer") == "continue");
+  }
+  SECTION("auto aborts a dialog that declares no default") {
+    auto run = RunBundle("rules/dialog.json", {}, "", false, "", [](Bundle& b) {
+      for (State& s : b.tasks.front().fsm.states) s.dialog_default.clear();
+    });
+    REQUIRE(run->loaded);
+    CHECK_FALSE(run->result.success);
+    CHECK(run->result.outcome == "abort");
+    REQUIRE(run->Of("dialog").size() == 1);
+    CHECK(run->Of("dialog")[0]->Get("answer") == "abort");
+    CHECK(run->Of("enter", "t/back").empty());  // nothing after the dialog ran
   }
   SECTION("repeat then continue from the answers file") {
     auto run = RunBundle("rules/dialog.json", {}, "dialogs: [repeat, continue]\n");
