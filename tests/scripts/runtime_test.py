@@ -336,6 +336,48 @@ def test_compiled_warnings(tcc, run_tool, root, tmp):
            p.returncode == 0 and "TCC06" not in p.stderr and "warning" not in p.stderr, p.stderr)
 
 
+def test_unattended_dialog(tcc, run_tool, root, tmp):
+    """--auto gives a dialog its safe default: the airplane's screw that does not tighten in
+    time (an injected timeout) asks continue / repeat / abort, and unattended the run aborts
+    the screw task and fails, instead of taking the screw for fastened."""
+    out = os.path.join(tmp, "airplane")
+    p = subprocess.run([tcc, "compile", "--color=never", "-o", out, os.path.join(root, "examples/airplane/workflow.yaml")],
+                       capture_output=True, text=True, env=dict(os.environ, NO_COLOR="1"))
+    expect("the airplane compiles", p.returncode == 0, p.stderr)
+    trace = os.path.join(tmp, "airplane_timeout.jsonl")
+    p = run(run_tool, os.path.join(out, "bundle.json"), "--sim", "--auto", "--inject", "timeout@screw_a/fasten/drive",
+            "--trace", trace)
+    events = read_trace(trace) if os.path.exists(trace) else []
+    dialogs = [e for e in events if e["ev"] == "dialog"]
+    end = events[-1] if events else {}
+    expect("--auto aborts the screw's timeout dialog (its default) and the run fails (exit 1)",
+           p.returncode == 1 and len(dialogs) == 1 and dialogs[0].get("answer") == "abort"
+           and dialogs[0].get("by") == "auto" and outcome_of(events, "screw_a/fasten/drive") == "timeout"
+           and end.get("outcome") == "failure" and "screw_a/fasten" in end.get("reason", ""),
+           p.stdout[-2000:] + p.stderr)
+    # Nothing after the failed screw ran: the second screw was never picked.
+    expect("no task runs after the aborted screw",
+           not [e for e in events if e["ev"] == "task" and e.get("task", "").startswith("screw_b")],
+           [e.get("task") for e in events if e["ev"] == "task"])
+    answers = os.path.join(tmp, "repeat.yaml")
+    with open(answers, "w") as f:
+        f.write("dialogs: [repeat]\n")
+    p = run(run_tool, os.path.join(out, "bundle.json"), "--sim", "--inject", "timeout@screw_a/fasten/drive",
+            "--answers", answers, "--trace", trace)
+    events = read_trace(trace) if os.path.exists(trace) else []
+    drives = [e for e in events if e["ev"] == "enter" and e.get("path") == "screw_a/fasten/drive"]
+    repeated = (events[-1] if events else {}).get("part_poses", {}).get("screw1")
+    # Where the screw ends in a run without the fault.
+    p0 = run(run_tool, os.path.join(out, "bundle.json"), "--sim", "--auto", "--trace", trace)
+    events0 = read_trace(trace) if os.path.exists(trace) else []
+    nominal = (events0[-1] if events0 else {}).get("part_poses", {}).get("screw1")
+    same = repeated and nominal and max(abs(a - b) for a, b in zip(repeated[:3], nominal[:3])) < 1e-4
+    expect("repeat drives the screw again, which then tightens: the run succeeds, screw1 where a run without the fault leaves it",
+           p.returncode == 0 and p0.returncode == 0 and len(drives) == 2
+           and outcome_of(events, "screw_a/fasten/drive") == "tightened" and same,
+           (repeated, nominal, p.stdout[-2000:] + p.stderr))
+
+
 def test_schema(tcc, bundles):
     out = subprocess.run([tcc, "schema", "bundle"], capture_output=True, check=True).stdout
     schema = json.loads(out)
@@ -365,6 +407,7 @@ def main():
         test_usage(run_tool, root)
         test_robot(run_tool, root)
         test_compiled_warnings(tcc, run_tool, root, tmp)
+        test_unattended_dialog(tcc, run_tool, root, tmp)
         test_schema(tcc, bundles)
     print(f"{len(FAILURES)} failure(s)" if FAILURES else "all runtime end-to-end checks pass")
     return 1 if FAILURES else 0

@@ -161,3 +161,59 @@ TEST_CASE("the mesh unit defaults to mm, glTF to metres", "[load]") {
   CHECK(p->parts[0].mesh->scale == 1);
   CHECK(p->parts[1].mesh->scale == Approx(0.0254));
 }
+
+TEST_CASE("a skill state's action block: exit calls, monitors, conditions, a dialog default",
+          "[load][blocks]") {
+  InMemoryFileSystem fs;
+  fs.Add("w.yaml", R"yaml(tcc: 1
+name: blocks
+skills:
+  s:
+    params: {goal: {type: pose, set: primary}}
+    states:
+      go:
+        call: move_cartesian
+        args: {goal: goal}
+        exit: [{call: gripper, args: {action: open}}]
+        monitors: [{event: slow, kind: timeout, seconds: 2 s}]
+        preconditions: ["gripper_closed", {condition: "holding != \"\"", outcome: empty}]
+        postconditions: [{condition: "true", outcome: bad, after: [reached, timeout]}]
+        exits: {reached: ask, slow: ask}
+      ask:
+        call: wait_user
+        args: {message: "go on?"}
+        default: continue
+        exits: {continue: done}
+      done:
+        kind: final
+        monitors: []
+)yaml");
+  auto r = LoadFrom(fs, "w.yaml");
+  REQUIRE(r->project);
+  // Only a state with an activity is an action block.
+  r->diags.Expect(DiagCode::kInvalidValue, "'monitors' belongs to a state with an activity");
+  r->diags.ExpectNoMore();
+  const model::Skill* s = r->project->FindSkill("s");
+  REQUIRE(s);
+  const model::SkillNode* go = s->FindNode("go");
+  REQUIRE(go);
+  REQUIRE(go->exit_calls.size() == 1);
+  CHECK(go->exit_calls[0].call == "gripper");
+  CHECK(go->exit_calls[0].loc.line == 10);
+  REQUIRE(go->monitors.size() == 1);
+  CHECK(go->monitors[0].event == "slow");
+  CHECK(go->monitors[0].kind == "timeout");
+  CHECK(go->monitors[0].kind_loc.line == 11);
+  REQUIRE(go->monitors[0].args.size() == 1);
+  CHECK(go->monitors[0].args[0].name == "seconds");
+  REQUIRE(go->preconditions.size() == 2);
+  CHECK(go->preconditions[0].expr.text == "gripper_closed");
+  CHECK(go->preconditions[0].outcome.empty());
+  CHECK(go->preconditions[1].outcome == "empty");
+  REQUIRE(go->postconditions.size() == 1);
+  CHECK(go->postconditions[0].after == std::vector<std::string>{"reached", "timeout"});
+  const model::SkillNode* ask = s->FindNode("ask");
+  REQUIRE(ask);
+  CHECK(ask->dialog_default == "continue");
+  CHECK(ask->dialog_default_loc.line == 18);
+}

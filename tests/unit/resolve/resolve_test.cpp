@@ -176,3 +176,164 @@ TEST_CASE("checks: the standard library is clean", "[resolve]") {
   CHECK(r->project->FindSkill("grasp_and_insert"));
   CHECK(r->project->FindProfile("ur"));
 }
+
+namespace {
+
+// A skill that calls another (a nested block), with an action block around the call.
+const char* kBlocks = R"yaml(tcc: 1
+name: t
+skills:
+  inner:
+    params:
+      goal: {type: pose, set: primary}
+      size: {type: string, set: primary}
+      approach: {type: scalar, unit: m, default: 20 mm}
+      lift: {type: scalar, unit: m, default: "2 * approach", max: 100 mm}
+      torque: {type: scalar, unit: N*m, derive: {table: iso_metric_screws, key: size}}
+      result: {type: pose, output: true}
+    states:
+      move:
+        call: move_cartesian
+        args: {goal: "along_z(goal, lift)"}
+        exits: {reached: drive, collision: failed, timeout: failed}
+      drive:
+        call: screw_in
+        args: {task_frame: goal, torque: torque}
+        exits: {tightened: look, timeout: failed}
+      look:
+        call: recognize
+        args: {part: a, result: result}
+        exits: {found: done, not_found: failed}
+      done: {kind: final}
+      failed: {kind: final, outcome: failure}
+  outer:
+    params:
+      where: {type: pose, set: primary, teach: true}
+      found: {type: pose, output: true}
+      grip: {type: string, default: close}
+      approach: {type: scalar, unit: m, default: 30 mm}
+    states:
+      go:
+        call: inner
+        args: {goal: where, size: M4, approach: approach, result: found}
+        exit: [{call: gripper, args: {action: grip}}]
+        monitors:
+          - {event: slow, kind: timeout, seconds: "2 * 3 s"}
+          - {event: far, kind: condition, expr: "norm(xyz(tcp) - xyz(where)) > 50 mm"}
+        preconditions: [gripper_closed]
+        postconditions: [{condition: "holding == \"\"", outcome: still_holding, after: success}]
+        exits: {success: ask, failure: failed, slow: failed, far: failed, precondition_failed: failed,
+                still_holding: failed}
+      ask:
+        call: wait_user
+        args: {message: "ok?"}
+        default: continue
+        exits: {continue: done, repeat: go}
+      done: {kind: final}
+      failed: {kind: final, outcome: failure}
+parts: {a: {}}
+)yaml";
+
+const bundle::State* StateOf(const bundle::Fsm& fsm, const std::string& name) {
+  const bundle::State* s = fsm.FindState(name);
+  REQUIRE(s);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("action blocks: a state's exit calls, monitors, conditions and dialog default",
+          "[resolve][blocks]") {
+  auto r = Resolve(std::string(kBlocks) + "tasks:\n  t: {type: hold, part: a, skill: outer}\n");
+  CHECK(r->checked);
+  r->diags.ExpectNoMore();
+  REQUIRE(r->program.instances.size() == 1);
+  REQUIRE(r->program.instances[0].fsm);
+  const bundle::Fsm& fsm = *r->program.instances[0].fsm;
+  const bundle::State* go = StateOf(fsm, "go");
+  REQUIRE(go->exit_calls.size() == 1);
+  CHECK(go->exit_calls[0].call == "gripper");
+  CHECK(go->exit_calls[0].args.at("action").text == "close");  // the string parameter's value
+  REQUIRE(go->monitors.size() == 2);
+  CHECK(go->monitors[0].kind == bundle::Monitor::Kind::kTimeout);
+  CHECK(go->monitors[0].seconds == Approx(6));
+  CHECK(go->monitors[1].kind == bundle::Monitor::Kind::kCondition);
+  CHECK(go->monitors[1].condition.expr_text.find("where") != std::string::npos);
+  REQUIRE(go->preconditions.size() == 1);
+  CHECK(go->preconditions[0].outcome == "precondition_failed");
+  CHECK(go->preconditions[0].expr.expr_text == "gripper_closed");
+  REQUIRE(go->postconditions.size() == 1);
+  CHECK(go->postconditions[0].outcome == "still_holding");
+  CHECK(go->postconditions[0].after == std::vector<std::string>{"success"});
+  const bundle::State* ask = StateOf(fsm, "ask");
+  CHECK(ask->kind == bundle::State::Kind::kDialog);
+  CHECK(ask->choices == std::vector<std::string>{"continue", "repeat", "abort"});
+  CHECK(ask->dialog_default == "continue");
+}
+
+TEST_CASE("action blocks: a state that calls a skill nests its state machine, arguments bound",
+          "[resolve][blocks]") {
+  auto r = Resolve(std::string(kBlocks) + "tasks:\n  t: {type: hold, part: a, skill: outer}\n");
+  r->diags.ExpectNoMore();
+  REQUIRE(r->program.instances[0].fsm);
+  const bundle::State* go = StateOf(*r->program.instances[0].fsm, "go");
+  CHECK(go->kind == bundle::State::Kind::kBlock);
+  REQUIRE(go->fsm);
+  CHECK(go->fsm->initial == "move");
+  // `where` is taught at run time: what is left reads the task's parameter, with the callee's
+  // defaults folded in (lift = 2 * approach, approach bound to the caller's 30 mm).
+  const bundle::BValue& goal = StateOf(*go->fsm, "move")->config.at("goal");
+  REQUIRE(goal.is_expr());
+  CHECK(goal.expr_text.find("where") != std::string::npos);
+  CHECK(goal.expr_text.find("goal") == std::string::npos);
+  CHECK(goal.expr_text.find("0.06") != std::string::npos);
+  // The derived torque comes from the table row the bound size names.
+  const bundle::BValue& torque = StateOf(*go->fsm, "drive")->config.at("torque");
+  REQUIRE(torque.constant);
+  const model::Table* table = r->project->FindTable("iso_metric_screws");
+  REQUIRE(table);
+  CHECK(torque.constant->s == Approx(table->FindRow("M4")->values.at("torque")));
+  // The callee's output writes the caller's parameter it names.
+  CHECK(StateOf(*go->fsm, "look")->config.at("result").constant->str == "found");
+  // The block's outcomes are the callee's final outcomes.
+  const bundle::Transition* t = r->program.instances[0].fsm->FindTransition("go", "success");
+  REQUIRE(t);
+  CHECK(t->to == "ask");
+}
+
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+TEST_CASE("action blocks: errors in calls of skills and in exit calls", "[resolve][blocks]") {
+  const std::string task = "tasks:\n  t: {type: hold, part: a, skill: outer}\n";
+  SECTION("a missing primary parameter, an unknown one") {
+    auto r =
+        Resolve(Replaced(kBlocks, "{goal: where, size: M4,", "{gaol: where, size: M4,") + task);
+    CHECK_FALSE(r->checked);
+    r->diags.Expect(DiagCode::kCommandArgMismatch, "no parameter 'gaol'");
+    r->diags.Expect(DiagCode::kCommandArgMismatch, "without its primary parameter 'goal'");
+  }
+  SECTION("a bound value outside the callee's range") {
+    auto r = Resolve(
+        Replaced(kBlocks, "{goal: where, size: M4,", "{goal: where, lift: 150 mm, size: M4,") +
+        task);
+    r->diags.Expect(DiagCode::kParamOutOfRange, "'lift' of skill 'inner'");
+  }
+  SECTION("an exit call's action from a parameter must be open or close") {
+    auto r = Resolve(std::string(kBlocks) +
+                     "tasks:\n  t: {type: hold, part: a, skill: outer, params: {grip: hold}}\n");
+    r->diags.Expect(DiagCode::kSecondaryOverride, "'grip'");
+    r->diags.Expect(DiagCode::kExitCallInvalid, "action 'hold'");
+  }
+  SECTION("a skill that calls itself") {
+    auto r = Resolve(Replaced(kBlocks, "call: recognize\n        args: {part: a, result: result}",
+                              "call: outer\n        args: {found: result}") +
+                     task);
+    CHECK_FALSE(r->checked);
+    r->diags.Expect(DiagCode::kSkillCallCycle, "inner -> outer -> inner");
+    r->diags.TakeAll();
+  }
+}
