@@ -208,6 +208,12 @@ class TaskWriter {
         m.Add("condition", YamlNode::Quoted(Escape(n.condition.text)));
       if (n.kind == SkillNode::Kind::kFinal && n.outcome != "success")
         Dropped(n.loc, "the outcome " + Quote(n.outcome) + " of state " + Quote(n.name));
+      // The plugin's states have no action block around the command.
+      if (!n.exit_calls.empty() || !n.monitors.empty() || !n.preconditions.empty() ||
+          !n.postconditions.empty() || !n.dialog_default.empty()) {
+        Dropped(n.loc,
+                "the exit handler, monitors, conditions and default of state " + Quote(n.name));
+      }
     }
     return seq;
   }

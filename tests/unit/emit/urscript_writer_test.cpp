@@ -308,3 +308,62 @@ TEST_CASE("urscript: no Python-only syntax", "[emit][urscript]") {
     CHECK(code.find(op) == std::string::npos);
   }
 }
+
+TEST_CASE("urscript: a called skill's states run in the loop; exit handlers and dialogs",
+          "[emit][urscript]") {
+  auto w = Write(R"yaml(tcc: 1
+name: nested
+skills:
+  inner:
+    params:
+      goal: {type: pose, set: primary}
+    states:
+      move:
+        call: move_cartesian
+        args: {goal: goal}
+        exit: [{call: gripper, args: {action: open}}]
+        exits: {reached: done, collision: failed, timeout: failed}
+      done: {kind: final}
+      failed: {kind: final, outcome: failure}
+  outer:
+    params:
+      goal: {type: pose, set: primary}
+    states:
+      go:
+        call: inner
+        args: {goal: goal}
+        exit: [{call: gripper, args: {action: close}}]
+        exits: {success: ask, failure: failed}
+      ask:
+        call: wait_user
+        args: {message: "again?"}
+        exits: {continue: done, repeat: go}
+      done: {kind: final}
+      failed: {kind: final, outcome: failure}
+parts: {a: {}}
+tasks:
+  t1: {type: hold, part: a, skill: outer, params: {goal: {position: [0.3, 0, 0.3], rpy: [180 deg, 0, 0]}}}
+)yaml");
+  w->diags.ExpectNoMore();
+  // ids: ask 1, done 2, failed 3 (outer: go is the block), then inner's move 4, done 5,
+  // failed 6.
+  Dispatch d = DispatchOf(w->script);
+  CHECK(d.finals == std::set<int>{2, 3});
+  CHECK(d.branches == std::set<int>{1, 4, 5, 6});
+  for (int t : d.targets) {
+    INFO("tcc_s = " << t);
+    CHECK((d.branches.count(t) || d.finals.count(t)));
+  }
+  CHECK(w->script.find("  tcc_s = 4\n  while") != std::string::npos);  // starts inside the block
+  // The inner move's exit handler opens after the move, whatever it ended on; the inner done
+  // ends the block: the block's exit handler closes, then its success goes to ask.
+  CHECK(w->script.find("tcc_r = tcc_move(") < w->script.find("      tcc_gripper(False)\n"));
+  size_t inner_done = w->script.find("# go/done");
+  REQUIRE(inner_done != std::string::npos);
+  CHECK(w->script.find("tcc_gripper(True)\n      tcc_s = 1\n", inner_done) != std::string::npos);
+  // The dialog lists its choices by number; anything else is its default (abort, index 2).
+  CHECK(w->script.find("tcc_ask(\"again? (0 = continue, 1 = repeat, 2 = abort)\")") !=
+        std::string::npos);
+  CHECK(w->script.find("if tcc_r != 0 and tcc_r != 1 and tcc_r != 2:\n        tcc_r = 2\n") !=
+        std::string::npos);
+}
