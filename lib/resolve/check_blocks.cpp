@@ -118,8 +118,10 @@ std::vector<std::string> DialogChoices(const model::Project& project, const Skil
   if (!a) return out;
   for (const std::string& e : a->events) {
     bool wired = e == "abort";
-    for (const model::SkillTransition& t : skill.transitions)
-      wired |= t.from == n.name && t.on == e;
+    for (const model::SkillTransition& t : skill.transitions) {
+      // `next:` is the exit on the first event.
+      wired |= t.from == n.name && (t.on == e || (t.on.empty() && e == a->events.front()));
+    }
     if (wired) out.push_back(e);
   }
   if (!Contains(out, "abort")) out.push_back("abort");
