@@ -367,7 +367,7 @@ std::string Executor::ExitHandler(const State* s, const std::string& path) {
   // Every exit call runs, also after one failed: each brings the cell nearer a safe state.
   std::string failed;
   for (const Call& c : s->exit_calls) {
-    std::string result = RunCall(c, path, true);
+    std::string result = RunCall(c, path, /*exit_handler=*/true, /*observed=*/false);
     if (result == "done") continue;
     std::string why = "the exit call " + CallText(c) + " of " + path + " failed (" + result + ")";
     Emit(Event(now(), "error").Text("path", path).Text("message", why));

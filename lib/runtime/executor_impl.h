@@ -67,9 +67,13 @@ class Executor {
   bool FollowTransition(const Fsm& fsm, const Transition& t, const std::string& parent,
                         Outcome* failed);
   /// Runs a transition's or (exit_handler) an exit handler's call; its result: "done", the
-  /// activity's other outcome, "error: <why>" or "interrupted". An exit handler's call is not
-  /// interrupted: it runs to its end, during an abort of the run too.
-  std::string RunCall(const Call& call, const std::string& path, bool exit_handler = false);
+  /// activity's other outcome, "error: <why>", "preempted" or "interrupted". An exit handler's
+  /// call is not interrupted: it runs to its end, during an abort of the run too. \p observed:
+  /// the enclosing blocks' observers and the safety observers stay on while it runs (a
+  /// transition's calls; call_observers.cpp).
+  std::string RunCall(const Call& call, const std::string& path, bool exit_handler = false,
+                      bool observed = false);
+  std::optional<Outcome> ObserveCall(const std::string& path);
   /// The task's `hand` parameter (which arm), 0 when it has none.
   long TaskHand();
   bool EvaluateConfig(const State& s, const Config* overrides,
@@ -133,6 +137,7 @@ class Executor {
   size_t injected_timeout_level_ = 0;
   double dropout_since_ = -1;
   std::optional<Outcome> pending_abort_;  // an abort that arrived while a call ran
+  std::optional<Outcome> call_preempt_;   // an enclosing observer that fired while a call ran
   TaskRecord record_;
   // Teach-in.
   std::set<std::string> taught_keys_;

@@ -102,10 +102,22 @@ def main():
         r, ev = simulate(a.tcc, a.tcc_run, path, os.path.join(air, "out"))
         end = [e for e in ev if e.get("ev") == "end"]
         drive = [e for e in ev if e.get("ev") == "exit" and e.get("path") == "screw_a/fasten/drive"]
-        goals = [g for g in ev if g.get("ev") == "goal" and g.get("task") == "screw_a/fasten"]
+        dialog = [e for e in ev if e.get("ev") == "dialog"]
         expect("airplane, screw hole taught 170 mm too high: the drive times out (nothing to drive)",
                drive and drive[0]["outcome"] == "timeout", drive)
-        expect("... the fasten task fails its post-condition: the screw was not tightened",
+        expect("... --auto answers the dialog with its default, abort, and the run fails (exit 1)",
+               dialog and dialog[0].get("answer") == "abort" and r.returncode == 1 and end and
+               end[-1]["outcome"] != "success", (dialog, r.stdout[-800:]))
+        # An operator who answers `continue`: the post-condition still finds the screw loose.
+        answers = os.path.join(air, "continue.yaml")
+        open(answers, "w").write("dialogs: [continue]\n")
+        trace = os.path.join(air, "continue.jsonl")
+        r = run(a.tcc_run, "--sim", "-q", "--answers", answers, "--trace", trace,
+                os.path.join(air, "out", "bundle.json"))
+        ev = events(trace)
+        end = [e for e in ev if e.get("ev") == "end"]
+        goals = [g for g in ev if g.get("ev") == "goal" and g.get("task") == "screw_a/fasten"]
+        expect("... answered continue: the fasten task fails its post-condition, the screw was not tightened",
                goals and goals[-1]["ok"] is False and "not tightened" in goals[-1].get("reason", ""), goals)
         expect("... and the run fails (exit 1)", r.returncode == 1 and end and end[-1]["outcome"] != "success",
                (r.stdout[-800:], end[-1:] if end else end))

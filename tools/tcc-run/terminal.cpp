@@ -20,7 +20,9 @@ runtime::Answer TerminalOperator::Ask(const runtime::Question& q) {
     prompt = q.text + "\n  value (an expression, e.g. `tcp` for the tool's pose now" +
              std::string(q.current ? ", empty keeps " + q.current->ToString() : "") + "): ";
   } else {
-    prompt = q.text + " [" + Join(q.choices, "/") + "] (first letter is enough): ";
+    prompt = q.text + " [" + Join(q.choices, "/") + "]" +
+             (q.default_choice.empty() ? "" : " (--auto would answer " + q.default_choice + ")") +
+             " (first letter is enough): ";
   }
   while (true) {
     std::cerr << "tcc-run: " << prompt << std::flush;
