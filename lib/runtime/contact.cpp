@@ -238,6 +238,7 @@ struct ContactModel::Impl {
         out->touching = true;
       }
     }
+    out->wall_normal += normal_sum;
     double drag = params.friction * normal_sum;
     if (drag > 0) {
       double v_axial = sign * velocity.dot(m.axis);  // the peg's velocity along the hole axis

@@ -27,7 +27,7 @@ struct ContactParams {
   /// N*m/rad: how stiffly the tool holds a peg's tilt. A torque about an axis across the bore
   /// tilts the peg until the walls stop it (at 2 * clearance / engaged length); the walls take
   /// the rest of the torque as two opposed normal forces at the ends of the engaged length.
-  double tool_rotational_stiffness = 50;
+  double tool_rotational_stiffness = 100;
   double chamfer = 5e-4;           // m: default entry chamfer of holes
   double align_cos = 0.996194698;  // cos 5 deg: axes closer than this mate analytically
   double capture_margin = 2e-3;    // m
@@ -104,6 +104,8 @@ struct ContactResult {
   /// The part of the applied torque the bore walls take (cell frame, on the walls): what a
   /// force/torque sensor at the wrist measures of the dither.
   Vec3 wall_torque = Vec3::Zero();
+  /// The bore walls' normal forces (N, summed): what their friction is proportional to.
+  double wall_normal = 0;
 };
 
 class ContactModel {

@@ -145,8 +145,46 @@ void SimBackend::SetTcp(const Pose& p) {
   contact_.SetPose(tool_, p);
   if (held_ >= 0) {
     part_pose_[held_] = p * grip_;
+    if (compliant_) part_pose_[held_].position -= axis_ * lag_;
     contact_.SetPose(held_, part_pose_[held_]);
   }
+}
+
+// The axial load on the part with the given lag: what resists it along the insertion (the
+// bottom, a chamfer; not friction), and the walls' normal force. Leaves the part there.
+std::pair<double, double> SimBackend::AxialLoad(double lag) {
+  lag_ = lag;
+  SetTcp(s_.tcp);
+  ContactResult r = contact_.Compute(held_, Vec3::Zero(), s_.tcp.position, dt_, contact_dither_);
+  AddTable(held_, &r);
+  return {-r.force.dot(axis_), r.wall_normal};
+}
+
+// The part in the fingers, quasi-statically (it is light; the fingers are soft): it stays
+// where it is while the grasp's push, less what resists it, is within the walls' static
+// friction; past that it slips forward until the push balances the kinetic friction, and
+// sticks again. The grasp's force then is what the wrist's sensor measures along the axis:
+// a sawtooth between the two frictions while the part creeps in (stick-slip).
+void SimBackend::SlipStep() {
+  const double k = k_.grasp_stiffness;
+  const double mu = ContactParams{}.friction;
+  // Stuck: the part stays where it was while the TCP moved by its velocity.
+  const double moved = vel_.dot(axis_) * dt_;
+  double lag = lag_ + moved;
+  auto [resist, normal] = AxialLoad(lag);
+  const double push = k * lag - resist;
+  if (std::abs(push) <= k_.static_friction * mu * normal) return;
+  // Slips: the lag at which the push balances the kinetic friction, by bisection (the
+  // resistance grows as the part goes in).
+  const double sign = push > 0 ? 1.0 : -1.0;
+  double stuck = lag, slipped = lag - push / k;  // the push in excess, and not
+  for (int i = 0; i < 30; ++i) {
+    double mid = 0.5 * (stuck + slipped);
+    auto [r, n] = AxialLoad(mid);
+    double excess = sign * (k * mid - r) - mu * n;
+    (excess > 0 ? stuck : slipped) = mid;
+  }
+  AxialLoad(0.5 * (stuck + slipped));
 }
 
 BeginResult SimBackend::Begin(const Activity& a) {
@@ -197,6 +235,7 @@ BeginResult SimBackend::Begin(const Activity& a) {
     axis_ = task_frame_.rotation * Vec3::UnitZ() * (f_des_ < 0 ? -1.0 : 1.0);
     mode_ = Mode::kForce;
     seated_since_ = -1;
+    EndCompliance();
     s_.force_mode = true;
     return BeginResult::Started();
   }
@@ -430,6 +469,15 @@ void SimBackend::ForceStep(double t) {
   Eigen::Matrix3d k_task = r.transpose() * contact_result_.stiffness * r;
   Eigen::Matrix3d c_task = k_task * (params.damping / params.stiffness) +
                            r.transpose() * contact_result_.friction_slope * r;
+  if (compliant_) {
+    // Along the axis the fingers' spring is what the tool pushes (the walls' friction, stick or
+    // slip, is SlipStep's); across it the contacts as they are.
+    const Vec3 a = task_frame_.rotation.conjugate() * axis_;
+    const Eigen::Matrix3d along = a * a.transpose();
+    const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - along;
+    k_task = across * k_task * across + k_.grasp_stiffness * along;
+    c_task = across * c_task * across;
+  }
   Eigen::Matrix3d system = Eigen::Matrix3d::Identity() + damping_ * (k_task * dt_ + c_task);
   Vec3 v_prev = r.transpose() * vel_;
   Vec3 v_task = system.ldlt().solve(damping_ * (error + c_task * v_prev));
@@ -444,7 +492,22 @@ void SimBackend::ForceStep(double t) {
   if (!contact_result_.touching && dv.norm() > dv_max) dv *= dv_max / dv.norm();
   vel_ += dv;
   (void)t;
+  // In a bore the part is held by the fingers' compliance and the walls' friction (SlipStep).
+  if (!compliant_ && act_.skill == "cylinder_insert" && held_ >= 0 && contact_result_.mated &&
+      contact_result_.engaged > 0) {
+    compliant_ = true;
+    lag_ = 0;
+  }
   SetTcp(Pose{s_.tcp.position + vel_ * dt_, s_.tcp.rotation});
+  if (compliant_) SlipStep();  // the part stays where it was, or slips
+}
+
+// The part's place in the fingers becomes its grasp again (the end of a compliant insertion).
+void SimBackend::EndCompliance() {
+  if (!compliant_) return;
+  compliant_ = false;
+  lag_ = 0;
+  if (held_ >= 0) grip_ = s_.tcp.Inverse() * part_pose_[held_];
 }
 
 void SimBackend::ScrewStep() {
@@ -479,6 +542,7 @@ void SimBackend::ScrewStep() {
 }
 
 void SimBackend::BeginStop() {
+  EndCompliance();
   if (driven_) {
     // The bit lets go of the screw; its thread holds it where it is.
     contact_.SetPose(held_, part_pose_[held_]);

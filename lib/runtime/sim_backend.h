@@ -30,13 +30,17 @@ struct SimConstants {
   double screw_pitch = 7e-4;        // m per turn
   double screw_turns = 5;           // turns to seat when the geometry gives no depth
   double table_height = 0;          // m: the work surface (the plane z = 0 of the cell)
-  double seat_band = 0.05;          // cylinder_insert: seated when the force is this near the
-  double seat_time = 0.1;           //   commanded for this long (s), near the length (1 mm)
-  double drop_step = 2.5e-4;        // m: a released part falls in steps of this until it rests
-  double drop_limit = 1.0;          // m: at most this far
-  double hole_probe = 1.5e-3;       // m beyond a screw's shank: the ring that finds a hole
-  double spike_factor = 1.5;        // force_spike: this times the robot's max_force
-  double spike_time = 0.005;        // s
+  // cylinder_insert: the fingers hold the part with this axial stiffness, and the walls' friction
+  // holds it with static friction this many times the kinetic one (stick-slip).
+  double grasp_stiffness = 1e4;  // N/m
+  double static_friction = 1.3;  // static / kinetic coefficient
+  double seat_band = 0.05;       // cylinder_insert: seated when the force is this near the
+  double seat_time = 0.1;        //   commanded for this long (s), near the length (1 mm)
+  double drop_step = 2.5e-4;     // m: a released part falls in steps of this until it rests
+  double drop_limit = 1.0;       // m: at most this far
+  double hole_probe = 1.5e-3;    // m beyond a screw's shank: the ring that finds a hole
+  double spike_factor = 1.5;     // force_spike: this times the robot's max_force
+  double spike_time = 0.005;     // s
 };
 
 class SimBackend : public Backend {
@@ -110,6 +114,14 @@ class SimBackend : public Backend {
   double f_des_ = 0, damping_ = 0, dither_amp_ = 0, dither_freq_ = 0, length_ = 0;
   double timeout_ = 0, max_force_ = 0;
   ContactResult contact_result_;
+  // cylinder_insert with the part in a bore: the part trails its rigid grasp by lag_ along the
+  // insertion axis (the fingers' compliance), and sticks or slips (SlipStep).
+  bool compliant_ = false;
+  double lag_ = 0;
+  void SlipStep();
+  void EndCompliance();
+  Vec3 contact_dither_ = Vec3::Zero();  // the tool's dither torque this cycle (cell frame)
+  std::pair<double, double> AxialLoad(double lag);
   double seated_since_ = -1;  // cylinder_insert: when the force came within seat_band
   // Screwing.
   double screw_angle_ = 0, screw_speed_ = 0, seat_angle_ = -1, seat_travel_ = 0, pitch_ = 0;

@@ -36,7 +36,10 @@ void SimBackend::UpdateSensors(double t) {
       dither = task_frame_.rotation *
                Vec3(dither_amp_ * std::sin(phase), dither_amp_ * std::cos(phase), 0);
     }
-    contact_result_ = contact_.Compute(held_, vel_, s_.tcp.position, dt_, dither);
+    contact_dither_ = dither;
+    // Compliant in a bore, the walls' friction is SlipStep's: the contacts without it.
+    contact_result_ =
+        contact_.Compute(held_, compliant_ ? Vec3::Zero() : vel_, s_.tcp.position, dt_, dither);
     const bool on_parts = contact_result_.touching;
     AddTable(held_, &contact_result_);
     table_contact_ = contact_result_.touching && !on_parts;
@@ -60,6 +63,10 @@ void SimBackend::UpdateSensors(double t) {
   }
   force = -contact_result_.force;  // what the tool exerts on the surroundings
   torque = -contact_result_.torque;
+  if (compliant_) {
+    // Along the axis the wrist feels the fingers' spring, whatever the part meets.
+    force += axis_ * (k_.grasp_stiffness * lag_ - force.dot(axis_));
+  }
   if (held_ < 0 && mode_ == Mode::kForce) {
     // Nothing held (a press with the closed gripper): the tool touches the task frame's xy plane.
     Vec3 z = task_frame_.rotation * Vec3::UnitZ();
@@ -130,7 +137,8 @@ StepResult SimBackend::Completion(double t) {
         // measured force at the commanded one (seed 001 Fig. 7's plateau), near the length; or
         // half a millimetre past the length with nothing stopping it (a through hole).
         const double travelled = (s_.tcp.position - start_position_).dot(axis_);
-        const bool at_force = s_.wrench_valid && f_axis >= (1 - k_.seat_band) * std::abs(f_des_);
+        const bool at_force = s_.wrench_valid && std::abs(f_axis - std::abs(f_des_)) <=
+                                                     k_.seat_band * std::abs(f_des_);
         if (at_force && travelled >= length_ - kDepthTolerance / 2) {
           if (seated_since_ < 0) seated_since_ = s_.time;
           if (s_.time - seated_since_ >= k_.seat_time - 1e-9) return StepResult::Ended("inserted");

@@ -116,11 +116,12 @@ def grasp_and_insert(task, part_start, grasp_h, hole_top, length, force, dither,
                     "damping": scalar(0.002, "s/kg"),
                     "timeout": scalar(20, "s"),
                     "max_force": scalar(80, "N")},
-         # Inserted: pressing with (nearly) the set-point where the part is fully in. A jam
-         # presses as hard but higher up, and ends on the timeout.
+         # Inserted: pressing with (nearly) the set-point where the part is fully in (the part,
+         # not the TCP: the fingers give a few millimetres under the push). A jam presses as
+         # hard but higher up, and ends on the timeout.
          "monitors": [{"event": "inserted", "kind": "condition",
                        "expr": f"norm(force) > {round(0.9 * abs(force), 6)} N && "
-                               f"norm(xyz(tcp) - [{hx} m, {hy} m, {r9(hz - length + grasp_h)} m]) < 1 mm"},
+                               f"norm(xyz({task['part']}.pose) - xyz({task['part']}.assembled)) < 1 mm"},
                       {"event": "timeout", "kind": "timeout", "seconds": 20}],
          "postconditions": [{"expr": f"norm(xyz({task['part']}.pose) - xyz({task['part']}.assembled)) < 1 mm",
                              "after": ["inserted"], "outcome": "misaligned"}]},

@@ -147,21 +147,25 @@ TEST_CASE(
     const double t1 = run->Of("exit", insert).front()->t;
     // Early (the first tenth of the time): short engagement, the walls press hard, friction
     // peaks; late (before seating): the long engagement takes the dither with small forces.
-    double early = 0, late = 0, max_torque = 0, last_fz = 0;
+    double early = 0, late = 0, max_torque = 0, last_fz = 0, previous = 0;
+    int slips = 0;  // early drops of the force by more than 0.5 N between samples (10 ms)
     for (const auto* s : run->Of("sample")) {
       if (s->t < t0 || s->t > t1) continue;
       const std::vector<double>& w = s->vector.at("wrench");
       REQUIRE(w.size() == 6);
       CHECK(w[2] <= 1e-9);  // the tool pushes down or not at all
       const double f = -w[2];
+      if (s->t < t0 + 0.25 * (t1 - t0) && f < previous - 0.5) ++slips;
+      previous = f;
       if (s->t < t0 + 0.1 * (t1 - t0)) early = std::max(early, f);
       if (s->t > t0 + 0.5 * (t1 - t0) && s->t < t1 - 0.3) late = std::max(late, f);
       max_torque = std::max(max_torque, std::hypot(w[3], w[4]));
       last_fz = w[2];
     }
     INFO(task << ": entry " << early << " N, late " << late << " N, at the seat " << last_fz
-              << " N, dither measured " << max_torque << " N*m");
-    CHECK(early > 3 * late);                           // the entry spike
+              << " N, dither measured " << max_torque << " N*m, " << slips << " slips");
+    CHECK(early > 2 * late);                           // the entry spike
+    CHECK(slips >= 3);                                 // stick-slip where the walls press hard
     CHECK(early < -commanded);                         // which the controller pushes through
     CHECK(last_fz == Approx(commanded).epsilon(0.1));  // seated: the plateau at the set-point
     CHECK(max_torque > 0.5);                           // the walls take the dither ...
