@@ -544,7 +544,7 @@ void SimBackend::ScrewStep() {
 void SimBackend::BeginStop() {
   EndCompliance();
   if (driven_) {
-    // The bit lets go of the screw; its thread holds it where it is.
+    // The bit lets go of the screw (its thread holds it where it is), the press of the part.
     contact_.SetPose(held_, part_pose_[held_]);
     held_ = -1;
     driven_ = false;

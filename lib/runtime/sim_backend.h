@@ -126,7 +126,8 @@ class SimBackend : public Backend {
   // Screwing.
   double screw_angle_ = 0, screw_speed_ = 0, seat_angle_ = -1, seat_travel_ = 0, pitch_ = 0;
   double travelled_ = 0;
-  bool driven_ = false;  // the bit holds the screw held_ (it came to the bit, not the gripper)
+  // The tool carries held_ without gripping it: the bit a screw, a press the part it pushes.
+  bool driven_ = false;
   bool screw_in_hole_ = false;  // the screw's tip is in a hole, so its thread bites
   bool table_contact_ = false;
   int tool_ = -1;             // the tool's body in the contact model (after the parts)

@@ -67,8 +67,29 @@ void SimBackend::UpdateSensors(double t) {
     // Along the axis the wrist feels the fingers' spring, whatever the part meets.
     force += axis_ * (k_.grasp_stiffness * lag_ - force.dot(axis_));
   }
+  if (held_ < 0 && mode_ == Mode::kForce && act_.skill == "press") {
+    // A press with the closed gripper: once the tool is on the task's part, it carries the part
+    // down onto what supports it (seats it), and the force builds from that contact.
+    // On the part: the closed fingers (wider than a hole through it) within its bounding box.
+    int part = PartIndex(act_.part);
+    auto mesh = part >= 0 ? options_.meshes.find(bundle_.parts[part].name) : options_.meshes.end();
+    bool on_part = false;
+    if (mesh != options_.meshes.end() && mesh->second && !bundle_.parts[part].fixed &&
+        !in_feeder_[part]) {
+      const Vec3 local = part_pose_[part].Inverse().Apply(s_.tcp.position);
+      on_part = (local.array() >= mesh->second->min.array()).all() &&
+                (local.array() <= mesh->second->max.array()).all();
+    }
+    if (on_part) {
+      held_ = part;
+      driven_ = true;
+      handled_[part] = true;
+      grip_ = s_.tcp.Inverse() * part_pose_[part];
+      contact_.ResetHistory();
+    }
+  }
   if (held_ < 0 && mode_ == Mode::kForce) {
-    // Nothing held (a press with the closed gripper): the tool touches the task frame's xy plane.
+    // Nothing held nor pressed (a press on no part): the tool touches the task frame's xy plane.
     Vec3 z = task_frame_.rotation * Vec3::UnitZ();
     double depth = (task_frame_.position - s_.tcp.position).dot(z);
     if (depth > 0) {

@@ -70,6 +70,15 @@ def main():
             expect(f"{name}: every part within 1 mm and 1 deg of its assembled pose "
                    f"(worst {worst * 1000:.3f} mm, {worst_angle:.3f} deg)",
                    worst <= 1e-3 and worst_angle <= 1.0, (pos, ang))
+            if name == "airplane":
+                # The press pushes the wing (its top at 46 mm) onto the body: the fist stops on
+                # the wing, over its screw hole, not 6 mm lower where the seat's plane is.
+                pushed = [e for e in ev if e.get("ev") == "exit" and e.get("path") == "press/push"]
+                t = pushed[0]["t"] if pushed else 0
+                z = [e["pose"][2] for e in ev if e.get("ev") == "sample" and e["t"] <= t]
+                expect("airplane: the press stops on the wing's top (46 mm), pressed",
+                       pushed and pushed[0]["outcome"] == "pressed" and z and abs(z[-1] - 0.046) < 1e-3,
+                       (pushed, z[-1:] if z else z))
             goals = [g for g in ev if g.get("ev") == "goal"]
             expect(f"{name}: every task post-condition that was measured holds",
                    all(g.get("ok") for g in goals), [g for g in goals if not g.get("ok")])
@@ -88,6 +97,16 @@ def main():
                "not seated" in goals[-1].get("reason", ""), goals)
         expect("... and the end event says where the peg is",
                end and end[-1]["assembly_error"].get("peg", 0) > 0.01, end[-1:] if end else end)
+
+        # A jam (an injected timeout in the insertion): the insert state's exit handler opens
+        # the gripper (on_failure: open), so the cell is left with the peg let go at the hole.
+        r, ev = simulate(a.tcc, a.tcc_run, project, os.path.join(tmp, "jam"), "--inject", "timeout@insert+0.05")
+        end = [e for e in ev if e.get("ev") == "end"]
+        calls = [e for e in ev if e.get("ev") == "call" and e.get("exit_handler") and e.get("path") == "insert_peg/insert"]
+        robot = end[-1].get("robot", {}) if end else {}
+        expect("peg_in_hole jammed: the run fails, the exit handler opened the gripper, nothing is held",
+               r.returncode == 1 and calls and calls[0].get("result") == "done" and
+               robot.get("gripper") == "open" and robot.get("holding") == "", (calls, robot))
 
         # The first screw's hole given 170 mm above the wing's hole.
         air = os.path.join(tmp, "airplane_high")
