@@ -571,7 +571,18 @@ class ProgramWriter {
   // The exit handler: after the helper returns, however it ended (a protective stop halts the
   // program before).
   static std::string ExitCalls(const bundle::State& s, const std::string& indent) {
-    std::string out = GripperCalls(s.exit_calls, indent);
+    std::string out;
+    for (const bundle::Call& c : s.exit_calls) {
+      if (c.call == "gripper") {
+        out += GripperCalls({c}, indent);
+      } else if (c.call == "retract") {
+        auto d = c.args.find("distance");
+        const double distance = d != c.args.end() ? d->second.number : 0;
+        // Back along the tool's z (it points into the part), at the exit handler's speed.
+        out += indent + "movel(pose_trans(get_actual_tcp_pose(), p[0, 0, " + Num(-distance) +
+               ", 0, 0, 0]), a=0.5, v=0.05)\n";
+      }
+    }
     return out.empty() ? "" : indent + "# exit handler of " + s.name + "\n" + out;
   }
 

@@ -153,14 +153,39 @@ class BlockChecker {
   }
 
  private:
+  // {call: retract, args: {distance: 20 mm}}: back along the tool's axis, away from the part.
+  void Retract(const model::TransitionCall& c) {
+    bool distance = false;
+    const Type length{ValueKind::kScalar, model::dim::kLength, false};
+    for (const model::Argument& arg : c.args) {
+      if (arg.name != "distance") {
+        diags_.Report(DiagCode::kExitCallInvalid, arg.loc,
+                      "retract has no argument " + Quote(arg.name) + " (it takes distance)");
+        ok_ = false;
+        continue;
+      }
+      distance = true;
+      if (!CheckIn(arg.value, scope_, dialect_, &length, "argument 'distance'", diags_)) {
+        ok_ = false;
+      }
+    }
+    if (!distance) {
+      diags_.Report(DiagCode::kExitCallInvalid, c.loc,
+                    "the exit handler's retract of " + what_ +
+                        " needs args.distance (how far back along the tool's axis, e.g. 20 mm)");
+      ok_ = false;
+    }
+  }
+
   void ExitCall(const model::TransitionCall& c) {
     const model::AtomicSkill* gripper = project_.FindAtomicSkill("gripper");
+    if (c.call == "retract") return Retract(c);
     if (c.call != "gripper" || !gripper) {
       diags_.Report(DiagCode::kExitCallInvalid, c.loc,
                     "the exit handler of " + what_ + " calls " + Quote(c.call) +
-                        "; an exit handler calls the gripper only ({call: gripper, args: "
-                        "{action: open}}): it must end the state whatever happened, without "
-                        "moving the arm");
+                        "; an exit handler calls the gripper ({call: gripper, args: {action: "
+                        "open}}) or retracts ({call: retract, args: {distance: 20 mm}}): it must "
+                        "leave the cell safe whatever happened");
       ok_ = false;
       return;
     }

@@ -272,10 +272,13 @@ class TaskFsmBuilder {
     bundle::Call call;
     call.call = c.call;
     call.loc = c.loc;
+    const model::Type length{model::ValueKind::kScalar, model::dim::kLength, false};
     for (const model::Argument& arg : c.args) {
       const model::ParamDecl* d = a ? a->FindParam(arg.name) : nullptr;
-      call.args[arg.name] =
-          CallArgOf(Eval(arg.value, d ? d->type : model::Type{}, "argument " + Quote(arg.name)));
+      const model::Type& type = d                     ? d->type
+                                : c.call == "retract" ? length  // retract's distance
+                                                      : model::Type{};
+      call.args[arg.name] = CallArgOf(Eval(arg.value, type, "argument " + Quote(arg.name)));
     }
     return call;
   }
@@ -556,7 +559,7 @@ class TaskFsmBuilder {
     for (const model::TransitionCall& c : n.exit_calls) {
       bundle::Call call = CallOf(c);
       auto action = call.args.find("action");
-      if (action != call.args.end() && action->second.text != "open" &&
+      if (call.call == "gripper" && action != call.args.end() && action->second.text != "open" &&
           action->second.text != "close") {
         SourceLoc at = c.loc;
         for (const auto& a : c.args) {

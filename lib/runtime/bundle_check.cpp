@@ -366,6 +366,13 @@ class Checker {
           r_.Report(DiagCode::kBundleInvalidValue, c.loc,
                     "a gripper call needs args.action open or close");
         }
+      } else if (c.call == "retract") {
+        auto a = c.args.find("distance");
+        if (a == c.args.end() || !a->second.is_number || a->second.number <= 0 ||
+            a->second.number > 0.5) {
+          r_.Report(DiagCode::kBundleInvalidValue, c.loc,
+                    "a retract call needs args.distance, a number of metres in (0, 0.5]");
+        }
       } else if (c.call == "tool") {
         auto a = c.args.find("tool");
         if (a == c.args.end()) {

@@ -17,7 +17,8 @@ namespace {
 
 using model::Value;
 
-constexpr double kMaxExitCall = 60;  // s: an exit handler's call that runs longer fails
+constexpr double kMaxExitCall = 60;     // s: an exit handler's call that runs longer fails
+constexpr double kRetractSpeed = 0.05;  // m/s: an exit handler's retract
 
 }  // namespace
 
@@ -322,11 +323,20 @@ std::string Executor::RunCall(const Call& call, const std::string& path, bool ex
   a.hand = TaskHand();
   if (call.call == "gripper") {
     a.skill = "gripper";
+  } else if (call.call == "retract") {
+    a.skill = "move_cartesian";  // back along the tool's z, away from the part
   } else {
     a.skill = "tool_change";
   }
   for (const auto& [k, v] : call.args) {
     a.config[k] = v.is_number ? Value::Scalar(v.number) : Value::String(v.text);
+  }
+  if (call.call == "retract") {
+    const double distance = a.config["distance"].AsNumber().value_or(0);
+    const model::Pose& tcp = backend_.sensors().tcp;
+    a.config["goal"] = Value::MakePose(
+        model::Pose{tcp.position - tcp.rotation * model::Vec3(0, 0, distance), tcp.rotation});
+    a.config["speed"] = Value::Scalar(kRetractSpeed);
   }
   std::map<std::string, std::string> args;
   for (const auto& [k, v] : a.config) args[k] = ValueJson(v);
@@ -360,6 +370,7 @@ std::string Executor::RunCall(const Call& call, const std::string& path, bool ex
       break;
     }
   }
+  if (call.call == "retract" && result == "reached") result = "done";  // it got there
   backend_.BeginStop();
   Event e(now(), "call");
   e.Text("call", call.call).Text("path", path).Text("result", result);

@@ -240,9 +240,10 @@ void BundleReader::Calls(const Node& n, std::vector<Call>* out) const {
     if (!o.ok()) continue;
     Call c;
     c.loc = item.loc;
-    if (const Node* v = o.Required("call");
-        v && r_.Name(*v, &c.call) && c.call != "gripper" && c.call != "tool") {
-      r_.Report(r_.style().invalid, *v, "unknown call " + Quote(c.call) + "; one of gripper, tool");
+    if (const Node* v = o.Required("call"); v && r_.Name(*v, &c.call) && c.call != "gripper" &&
+                                            c.call != "tool" && c.call != "retract") {
+      r_.Report(r_.style().invalid, *v,
+                "unknown call " + Quote(c.call) + "; one of gripper, tool, retract");
       continue;
     }
     if (const Node* args = o.Get("args")) {

@@ -73,12 +73,15 @@ def main():
             if name == "airplane":
                 # The press pushes the wing (its top at 46 mm) onto the body: the fist stops on
                 # the wing, over its screw hole, not 6 mm lower where the seat's plane is.
-                pushed = [e for e in ev if e.get("ev") == "exit" and e.get("path") == "press/push"]
+                # Where it was when `pressed` fired (its exit handler then backs off 5 mm).
+                pushed = [e for e in ev if e.get("ev") == "observer" and e.get("path") == "press/push"]
                 t = pushed[0]["t"] if pushed else 0
                 z = [e["pose"][2] for e in ev if e.get("ev") == "sample" and e["t"] <= t]
-                expect("airplane: the press stops on the wing's top (46 mm), pressed",
-                       pushed and pushed[0]["outcome"] == "pressed" and z and abs(z[-1] - 0.046) < 1e-3,
-                       (pushed, z[-1:] if z else z))
+                backed = [e for e in ev if e.get("ev") == "call" and e.get("path") == "press/push"
+                          and e.get("call") == "retract"]
+                expect("airplane: the press stops on the wing's top (46 mm), pressed, and backs off",
+                       pushed and pushed[0]["event"] == "pressed" and z and abs(z[-1] - 0.046) < 1e-3
+                       and backed and backed[0]["result"] == "done", (pushed, z[-1:] if z else z, backed))
             goals = [g for g in ev if g.get("ev") == "goal"]
             expect(f"{name}: every task post-condition that was measured holds",
                    all(g.get("ok") for g in goals), [g for g in goals if not g.get("ok")])

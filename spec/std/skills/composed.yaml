@@ -42,6 +42,7 @@ skills:
           what the gripper does when the insertion ends without the part inserted (a jam, a force
           above the limit, an abort): open (the default: the part stays at the hole, which holds
           it, and the arm is free to move away) or close (keep holding it)
+      back_off: {type: scalar, unit: m, set: secondary, default: 20 mm, min: 1 mm, max: 200 mm, description: "how far the insertion's exit handler takes the tool back along its axis, after the gripper, however the insertion ended"}
       tool: {type: pose, set: internal, default: "pose([0, 0, 0], [180 deg, 0, 0])"}
     states:
       pregrasp:
@@ -84,7 +85,7 @@ skills:
           dither_amplitude: dither_amplitude
           insertion_length: insertion_length
           timeout: insert_timeout
-        exit: [{call: gripper, args: {action: on_failure}}]
+        exit: [{call: gripper, args: {action: on_failure}}, {call: retract, args: {distance: back_off}}]
         exits:
           inserted: {to: retreat, calls: [{call: gripper, args: {action: open}}]}
           timeout: failed
@@ -224,6 +225,8 @@ skills:
       drive:
         call: screw_in
         args: {task_frame: task_frame, torque: torque, speed: speed_rpm, timeout: timeout}
+        # However the drive ends, the bit lets go of the screw and comes off its head.
+        exit: [{call: retract, args: {distance: 5 mm}}]
         exits: {tightened: retract, timeout: ask}
       # Seed 004: a timeout asks the operator; repeat drives again (a new timeout), continue
       # takes the screw as it is, abort fails the task. Unattended (tcc-run --auto) it aborts:
@@ -260,6 +263,8 @@ skills:
       push:
         call: press
         args: {task_frame: task_frame, force: force}
+        # However the push ends, the tool comes off the part.
+        exit: [{call: retract, args: {distance: 5 mm}}]
         exits: {pressed: retract, timeout: failed}
       retract:
         call: move_cartesian

@@ -8,11 +8,14 @@ skills:
       move:
         call: move_cartesian
         args: {goal: goal}
-        # An exit handler ends the state whatever happened: it may not move the arm.
+        # An exit handler ends the state whatever happened: it opens or closes the gripper and
+        # retracts along the tool's axis, nothing else.
         exit:
           - {call: move_cartesian, args: {goal: goal}}
           - {call: gripper, args: {action: release}}
           - {call: gripper, args: {width: 40 mm}}
+          - {call: retract, args: {distance: 2 s}}
+          - {call: retract, args: {speed: 0.1 m/s}}
         exits: {reached: done, collision: failed, timeout: failed}
       done: {kind: final}
       failed: {kind: final, outcome: failure}
