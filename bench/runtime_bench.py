@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """tcc-run's simulation speed: simulated seconds per wall-clock second on COMPILED bundles
-(`tcc compile examples/<example>/workflow.yaml`: the compressor, and the Cranfield assembly,
-whose plates slide over pegs and rest on the table, so that the mesh contact queries dominate)
-at the simulator's fixed 1 kHz control rate, whole process timed (bundle and mesh loading
-included). The speed is also given per CPU second (user + system), which a loaded machine
-disturbs less than the wall clock. The baseline is real time (1x); the goal is at least 200x.
-Also reports the run without a trace and with --trace, since the trace is what a user usually
-asks for."""
+(`tcc compile examples/<example>/workflow.yaml`, every example) at the simulator's fixed 1 kHz
+control rate, whole process timed (bundle and mesh loading included). The speed is also given
+per CPU second (user + system), which a loaded machine disturbs less than the wall clock. The
+baseline is real time (1x); the goal is at least 200x with --trace, the worst example counts.
+Also reports the run without a trace, and the compressor's insertions as seed 001 Fig. 7 shows
+them: the commanded force against the measured one (the plateau when seated, the entry spike,
+the friction deeper in, the stick-slip drops)."""
 
 import argparse
 import json
@@ -22,7 +22,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 from common import table  # noqa: E402
 
-EXAMPLES = ("compressor", "cranfield")
+EXAMPLES = ("airplane", "compressor", "cranfield", "kitting", "peg_in_hole")
 
 
 def run_timed(cmd):
@@ -48,6 +48,35 @@ def simulated_seconds(run_tool, bundle, tmp, example):
     return end["t"], end.get("outcome")
 
 
+def insertion_forces(trace):
+    """Per cylinder_insert state: commanded force, the measured plateau (the last 0.1 s before
+    `inserted` fired), the entry spike (first tenth), the late friction (second half, before the
+    seat) and the number of drops of more than 0.5 N between samples in the first quarter."""
+    events = [json.loads(line) for line in open(trace)]
+    rows = []
+    for e in events:
+        if e.get("ev") != "config" or "insertion_force" not in e.get("config", {}):
+            continue
+        path = e["path"]
+        t0 = e["t"]
+        fired = [x["t"] for x in events if x.get("ev") == "observer" and x.get("path") == path]
+        t1 = fired[0] if fired else t0
+        fz = [(x["t"], -x["wrench"][2]) for x in events
+              if x.get("ev") == "sample" and x.get("wrench") and t0 <= x["t"] <= t1]
+        if not fz:
+            continue
+        span = t1 - t0
+        plateau = [f for t, f in fz if t >= t1 - 0.1]
+        early = max([f for t, f in fz if t < t0 + 0.1 * span] or [0])
+        late = max([f for t, f in fz if t0 + 0.5 * span < t < t1 - 0.3] or [0])
+        drops = sum(1 for (ta, a), (tb, b) in zip(fz, fz[1:]) if tb < t0 + 0.25 * span and b < a - 0.5)
+        commanded = -e["config"]["insertion_force"]
+        measured = statistics.mean(plateau)
+        rows.append([path, f"{commanded:.2f}", f"{measured:.2f}", f"{100 * (measured - commanded) / commanded:+.1f}%",
+                     f"{early:.1f}", f"{late:.1f}", str(drops), f"{span:.2f}"])
+    return rows
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
@@ -66,6 +95,8 @@ def main():
             bundle = os.path.join(out, "bundle.json")
             sim_s, outcome = simulated_seconds(run_tool, bundle, tmp, example)
             outcomes.append(f"{example} {outcome}")
+            if example == "compressor":
+                forces = insertion_forces(os.path.join(tmp, "trace.jsonl"))
             for label, extra in (("no trace", []), ("--trace", ["--trace", os.path.join(tmp, "t.jsonl")])):
                 cmd = [run_tool, "--sim", "--auto", "-q", *extra, bundle]
                 run_timed(cmd)  # warm-up
@@ -84,6 +115,14 @@ def main():
           "baseline: real time 1x, goal >= 200x")
     print(table(rows, ["bundle", "run", "simulated s", "cycles", "wall ms (median)", "speed (median)",
                        "speed (best)", "CPU ms (median)", "speed (CPU)"]))
+    traced = [r for r in rows if r[1] == "--trace"]
+    if traced:
+        worst = min(traced, key=lambda r: float(r[5][:-1]))
+        print(f"worst with --trace: {worst[0]} at {worst[5]} (median)")
+    if "compressor" in a.examples:
+        print("\nthe compressor's insertions (N; seed 001 Tab. II commands -31.1 and -33.5 N):")
+        print(table(forces, ["state", "commanded", "measured plateau", "error", "entry spike",
+                             "late friction", "stick-slip drops", "insertion s"]))
     return 0
 
 

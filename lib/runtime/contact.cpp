@@ -99,6 +99,7 @@ MatingResult MateCylinders(const CylinderGeom& peg, const Pose& peg_body, const 
     return out;
   }
   out.active = true;
+  out.off_axis = std::max(Vec3(e0.x(), e0.y(), 0).norm(), Vec3(e1.x(), e1.y(), 0).norm());
   out.clearance = rh - rp;
   out.entered = zhi > b0 && zlo < b1;
   out.axis = hw.rotation * Vec3::UnitZ();
@@ -202,7 +203,10 @@ struct ContactModel::Impl {
     mv.list_position = poses[moving].position;
   }
 
+  bool record = true;  // false: a trial pose, which neither uses nor keeps the history
+
   double Force(long key, double depth, double dt) {
+    if (!record) return std::max(0.0, params.stiffness * depth);
     auto it = current->prev_depth.find(key);
     double rate = it == current->prev_depth.end() ? 0 : (depth - it->second) / dt;
     current->next_depth[key] = depth;
@@ -260,7 +264,8 @@ struct ContactModel::Impl {
   };
 
   bool Analytic(int moving, int j, const Vec3& velocity, const Vec3& ref, double dt,
-                const Vec3& applied_torque, ContactResult* out, std::vector<Bore>* bores) {
+                const Vec3& applied_torque, ContactResult* out, std::vector<Bore>* bores,
+                bool* mesh_needed) {
     bool any = false;
     int pair = 0;
     for (const CylinderGeom& a : bodies[moving].cylinders) {
@@ -273,6 +278,9 @@ struct ContactModel::Impl {
         any = true;
         AddMating(m, j, pair, a.hole ? -1.0 : 1.0, velocity, ref, dt, applied_torque, out);
         const CylinderGeom& h = a.hole ? a : b;
+        // The moving body is a shaft no wider than the bore it is in: its mesh can touch the
+        // hole's part only where the analytic model already does (the bore's walls, bottom).
+        if (!a.hole && a.extent + m.off_axis < h.radius + h.chamfer) *mesh_needed = false;
         // Radially the bore's own surface (the meshes' facets lie within 0.1 mm of it), so that
         // a collar or a head resting on the entry face is the meshes'; along the axis the
         // capture margin, deeper than any contact's penetration at the bottom.
@@ -329,6 +337,16 @@ ContactModel::ContactModel(std::vector<ContactBody> bodies, const ContactParams&
     const model::Mesh* mesh = m.bodies[i].mesh;
     if (!mesh || mesh->triangles.empty()) continue;
     m.meshes[i] = collision::MeshCache::Shared().Get(*mesh);
+    for (CylinderGeom& c : m.bodies[i].cylinders) {
+      if (c.hole) continue;
+      const Pose inv = c.frame.Inverse();
+      double reach = 0;
+      for (const Vec3& v : mesh->vertices) {
+        const Vec3 local = inv.Apply(v);
+        reach = std::max(reach, std::hypot(local.x(), local.y()));
+      }
+      c.extent = reach;
+    }
   }
 }
 
@@ -389,7 +407,7 @@ void ContactModel::ResetHistory() {
 }
 
 ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
-                                    const Vec3& applied_torque, int ignore) {
+                                    const Vec3& applied_torque, int ignore, bool record) {
   Impl& m = *impl_;
   ContactResult out;
   const Aabb box = Transformed(m.local[moving], m.poses[moving]);
@@ -400,19 +418,21 @@ ContactResult ContactModel::Compute(int moving, const Vec3& velocity, const Vec3
     m.BuildNeighbours(moving, box);
   }
   m.current = &mv;
-  mv.next_depth.clear();
+  m.record = record;
+  if (record) mv.next_depth.clear();
   for (int j : mv.neighbours) {
     if (j == ignore || !box.Overlaps(m.world[j], 1e-3)) continue;
     size_t before = out.others.size();
     bool touching_before = out.touching;
     out.touching = false;
     std::vector<Impl::Bore> bores;
-    m.Analytic(moving, j, velocity, ref, dt, applied_torque, &out, &bores);
-    m.Mesh(moving, j, ref, dt, bores, &out);
+    bool mesh_needed = true;
+    m.Analytic(moving, j, velocity, ref, dt, applied_torque, &out, &bores, &mesh_needed);
+    if (mesh_needed) m.Mesh(moving, j, ref, dt, bores, &out);
     if (out.touching && out.others.size() == before) out.others.push_back(j);
     out.touching |= touching_before;
   }
-  mv.prev_depth.swap(mv.next_depth);
+  if (record) mv.prev_depth.swap(mv.next_depth);
   return out;
 }
 

@@ -4,6 +4,7 @@
 // too coarse for a 0.05 mm clearance.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ struct CylinderGeom {
   double radius = 0, z0 = 0, z1 = 0;
   bool hole = false, blind = false;
   double chamfer = 0;
+  /// Shafts: how far the body's mesh reaches from this axis (+inf without a mesh). A shaft no
+  /// wider than the bore it is aligned in has no mesh contact outside the bore to find.
+  double extent = std::numeric_limits<double>::infinity();
 };
 
 /// A bundle part's cylinder in the part's frame (spec/bundle.md "Cylinders"); a hole without a
@@ -70,6 +74,7 @@ struct MatingResult {
   bool active = false;
   std::vector<ContactPoint> points;
   double engaged = 0;         // length of peg inside the bore beyond the chamfer (m)
+  double off_axis = 0;        // the peg axis's largest distance from the hole's, at its ends (m)
   bool entered = false;       // the peg reaches past the hole's entry
   double clearance = 0;       // radial (m)
   Vec3 axis = Vec3::UnitZ();  // the hole's axis (into the hole) in the cell frame
@@ -121,11 +126,13 @@ class ContactModel {
   int size() const;
 
   /// Contact of body \p moving (already at its new pose, moving with \p velocity) with the
-  /// others (but \p ignore); torques about \p ref. \p applied_torque is the torque the tool puts on
+  /// others (but \p ignore); torques about \p ref. Without \p record a trial pose: no dampers,
+  /// and the contacts' history is left as it was. \p applied_torque is the torque the tool puts on
   /// the moving body (the dither, cell frame): in a bore, the walls take what the tool's compliance
   /// does not, as a couple over the engaged length (ContactParams::tool_rotational_stiffness).
   ContactResult Compute(int moving, const Vec3& velocity, const Vec3& ref, double dt,
-                        const Vec3& applied_torque = Vec3::Zero(), int ignore = -1);
+                        const Vec3& applied_torque = Vec3::Zero(), int ignore = -1,
+                        bool record = true);
   /// The height of a body's lowest point in the cell frame (the table test): its mesh's
   /// lowest vertex (its cylinders' ends without a mesh); +inf for a body with neither.
   double Bottom(int body) const;

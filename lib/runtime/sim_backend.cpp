@@ -151,12 +151,18 @@ void SimBackend::SetTcp(const Pose& p) {
 }
 
 // The axial load on the part with the given lag: what resists it along the insertion (the
-// bottom, a chamfer; not friction), and the walls' normal force. Leaves the part there.
-std::pair<double, double> SimBackend::AxialLoad(double lag) {
+// bottom, a chamfer; not friction), and the walls' normal force. Leaves the part there. With
+// \p record the contacts are this cycle's (the sensors take them); without, a trial.
+std::pair<double, double> SimBackend::AxialLoad(double lag, bool record) {
   lag_ = lag;
   SetTcp(s_.tcp);
-  ContactResult r = contact_.Compute(held_, Vec3::Zero(), s_.tcp.position, dt_, contact_dither_);
+  ContactResult r =
+      contact_.Compute(held_, Vec3::Zero(), s_.tcp.position, dt_, contact_dither_, -1, record);
   AddTable(held_, &r);
+  if (record) {
+    slip_contact_ = r;
+    slip_fresh_ = true;
+  }
   return {-r.force.dot(axis_), r.wall_normal};
 }
 
@@ -171,20 +177,38 @@ void SimBackend::SlipStep() {
   // Stuck: the part stays where it was while the TCP moved by its velocity.
   const double moved = vel_.dot(axis_) * dt_;
   double lag = lag_ + moved;
-  auto [resist, normal] = AxialLoad(lag);
+  auto [resist, normal] = AxialLoad(lag, true);
   const double push = k * lag - resist;
   if (std::abs(push) <= k_.static_friction * mu * normal) return;
   // Slips: the lag at which the push balances the kinetic friction, by bisection (the
   // resistance grows as the part goes in).
   const double sign = push > 0 ? 1.0 : -1.0;
-  double stuck = lag, slipped = lag - push / k;  // the push in excess, and not
-  for (int i = 0; i < 30; ++i) {
-    double mid = 0.5 * (stuck + slipped);
-    auto [r, n] = AxialLoad(mid);
-    double excess = sign * (k * mid - r) - mu * n;
-    (excess > 0 ? stuck : slipped) = mid;
+  // The excess of the push over the kinetic friction is positive where the part still sticks
+  // and not where it has slipped far enough; the contacts are springs, so it is nearly linear
+  // in the lag: regula falsi (Illinois) finds the root in a few steps.
+  auto excess = [&](double l) {
+    auto [r, n] = AxialLoad(l, false);
+    return sign * (k * l - r) - mu * n;
+  };
+  double a = lag, fa = std::abs(push) - mu * normal;
+  double b = lag - push / k, fb = excess(b);
+  double root = b;
+  int side = 0;
+  for (int i = 0; i < 12 && fa > 0 && fb < 0; ++i) {
+    root = (a * fb - b * fa) / (fb - fa);
+    const double f = excess(root);
+    if (std::abs(f) < 1e-3 || std::abs(b - a) < 1e-8) break;  // 1 mN, 10 nm
+    if (f > 0) {
+      a = root, fa = f;
+      if (side == 1) fb /= 2;
+      side = 1;
+    } else {
+      b = root, fb = f;
+      if (side == -1) fa /= 2;
+      side = -1;
+    }
   }
-  AxialLoad(0.5 * (stuck + slipped));
+  AxialLoad(root, true);
 }
 
 BeginResult SimBackend::Begin(const Activity& a) {

@@ -121,7 +121,9 @@ class SimBackend : public Backend {
   void SlipStep();
   void EndCompliance();
   Vec3 contact_dither_ = Vec3::Zero();  // the tool's dither torque this cycle (cell frame)
-  std::pair<double, double> AxialLoad(double lag);
+  std::pair<double, double> AxialLoad(double lag, bool record);
+  ContactResult slip_contact_;  // SlipStep's contacts where the part is this cycle
+  bool slip_fresh_ = false;
   double seated_since_ = -1;  // cylinder_insert: when the force came within seat_band
   // Screwing.
   double screw_angle_ = 0, screw_speed_ = 0, seat_angle_ = -1, seat_travel_ = 0, pitch_ = 0;

@@ -37,13 +37,20 @@ void SimBackend::UpdateSensors(double t) {
                Vec3(dither_amp_ * std::sin(phase), dither_amp_ * std::cos(phase), 0);
     }
     contact_dither_ = dither;
-    // Compliant in a bore, the walls' friction is SlipStep's: the contacts without it.
-    contact_result_ =
-        contact_.Compute(held_, compliant_ ? Vec3::Zero() : vel_, s_.tcp.position, dt_, dither);
-    const bool on_parts = contact_result_.touching;
-    AddTable(held_, &contact_result_);
-    table_contact_ = contact_result_.touching && !on_parts;
+    if (compliant_ && slip_fresh_) {
+      // In a bore: SlipStep computed the contacts where the part now is (without the walls'
+      // friction, which is its own).
+      contact_result_ = slip_contact_;
+      table_contact_ = false;
+    } else {
+      contact_result_ =
+          contact_.Compute(held_, compliant_ ? Vec3::Zero() : vel_, s_.tcp.position, dt_, dither);
+      const bool on_parts = contact_result_.touching;
+      AddTable(held_, &contact_result_);
+      table_contact_ = contact_result_.touching && !on_parts;
+    }
   }
+  slip_fresh_ = false;
   // The gripper and wrist meet the cell too (not the part they hold, nor the part they are
   // about to take); not while they work at a feeder, which is not in the cell.
   tool_touches_.clear();
@@ -157,7 +164,9 @@ StepResult SimBackend::Completion(double t) {
         // Inserted: seated against what stops it (the bottom, a collar, a shoulder), the
         // measured force at the commanded one (seed 001 Fig. 7's plateau), near the length; or
         // half a millimetre past the length with nothing stopping it (a through hole).
-        const double travelled = (s_.tcp.position - start_position_).dot(axis_);
+        // How far the part went (the tool goes further while the fingers give).
+        const double travelled =
+            (s_.tcp.position - start_position_).dot(axis_) - (compliant_ ? lag_ : 0.0);
         const bool at_force = s_.wrench_valid && std::abs(f_axis - std::abs(f_des_)) <=
                                                      k_.seat_band * std::abs(f_des_);
         if (at_force && travelled >= length_ - kDepthTolerance / 2) {
