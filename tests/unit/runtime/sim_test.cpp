@@ -177,6 +177,39 @@ TEST_CASE(
   CHECK(errors.find("e-05") != std::string::npos);
 }
 
+TEST_CASE("sim: too much dither presses the walls so hard that the rotor jams at the entry",
+          "[runtime][sim]") {
+  // 4 N*m instead of 1.13: at a short engagement the walls' static friction is far above the
+  // -31.1 N the controller pushes with, so the rotor sticks there until the timeout.
+  auto run = RunBundle("compressor/bundle.json", {}, "", false, "", [](Bundle& b) {
+    for (Task& t : b.tasks) {
+      if (t.name != "insert_littlerotor") continue;
+      for (Param& p : t.params) {
+        if (p.name == "dither_amplitude" && p.value && p.value->constant)
+          p.value->constant->s = 4.0;
+      }
+    }
+  });
+  REQUIRE(run->loaded);
+  CHECK_FALSE(run->result.success);
+  CHECK(run->OutcomeOf("insert_littlerotor/insert") == "timeout");
+  // Jammed near the entry: the rotor went in a few millimetres, not its 192 mm, and the wrist
+  // pushed with the set-point all along (a stuck part: the controller's force is its command).
+  const double t0 = run->Of("enter", "insert_littlerotor/insert").front()->t;
+  const auto samples = run->Of("sample");
+  double z0 = 0, z1 = 0, fz = 0;
+  for (const auto* s : samples) {
+    if (s->t < t0) continue;
+    if (z0 == 0) z0 = s->vector.at("pose")[2];
+    if (s->t < t0 + 19.0) {
+      z1 = s->vector.at("pose")[2];
+      fz = s->vector.at("wrench")[2];
+    }
+  }
+  CHECK(z0 - z1 < 0.03);
+  CHECK(fz == Approx(-31.1).epsilon(0.05));
+}
+
 TEST_CASE("sim: a too-small clearance jams and ends on the timeout outcome", "[runtime][sim]") {
   RunOptions o;
   auto run = RunBundle("peg_in_hole/bundle.json", o, "", false, "", [](Bundle& b) {
