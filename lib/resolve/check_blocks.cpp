@@ -415,13 +415,7 @@ bool CheckSkillCall(const Skill& skill, const SkillNode& n, const Skill& callee,
   for (const model::Argument& arg : n.args) {
     const model::ParamDecl* p = callee.FindParam(arg.name);
     if (!p) {
-      std::string guess = ClosestMatch(arg.name, names);
-      Diagnostic& d =
-          diags.Report(DiagCode::kCommandArgMismatch, arg.loc,
-                       "skill " + Quote(callee.name) + " has no parameter " + Quote(arg.name) +
-                           (guess.empty() ? " (it has " + Join(names, ", ") + ")"
-                                          : "; did you mean " + Quote(guess) + "?"));
-      if (!guess.empty()) d.fix = FixHint{arg.loc, guess};
+      ReportNoSuchParam(arg, "skill " + Quote(callee.name), names, diags);
       ok = false;
       continue;
     }

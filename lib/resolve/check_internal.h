@@ -44,6 +44,11 @@ std::vector<std::string> StateOutcomes(const model::Project& project, const mode
 std::vector<std::string> DialogChoices(const model::Project& project, const model::Skill& skill,
                                        const model::SkillNode& n);
 
+/// An argument of a call state that names no parameter of what it calls (\p callee: "skill
+/// 'x'", "atomic skill 'y'"), with the closest of \p names as a fix-it (TCC0904's family).
+void ReportNoSuchParam(const model::Argument& arg, const std::string& callee,
+                       const std::vector<std::string>& names, DiagnosticEngine& diags);
+
 /// The shipped profiles that run \p call (for "which profiles have it" notes).
 std::vector<std::string> ProfilesWith(const model::Project& project, std::string_view call);
 

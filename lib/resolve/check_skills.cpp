@@ -256,13 +256,7 @@ class SkillChecker {
     for (const model::Argument& arg : n.args) {
       const model::ParamDecl* p = a.FindParam(arg.name);
       if (!p) {
-        std::string guess = ClosestMatch(arg.name, names);
-        Diagnostic& d =
-            diags_.Report(DiagCode::kCommandArgMismatch, arg.loc,
-                          "atomic skill " + Quote(a.name) + " has no parameter " + Quote(arg.name) +
-                              (guess.empty() ? " (it has " + Join(names, ", ") + ")"
-                                             : "; did you mean " + Quote(guess) + "?"));
-        if (!guess.empty()) d.fix = FixHint{arg.loc, guess};
+        ReportNoSuchParam(arg, "atomic skill " + Quote(a.name), names, diags_);
         ok_ = false;
         continue;
       }
@@ -443,6 +437,16 @@ std::vector<std::string> ProfilesWith(const model::Project& project, std::string
     if (p.Implements(call) || p.FindCommand(call)) out.push_back(p.name);
   }
   return out;
+}
+
+void ReportNoSuchParam(const model::Argument& arg, const std::string& callee,
+                       const std::vector<std::string>& names, DiagnosticEngine& diags) {
+  std::string guess = ClosestMatch(arg.name, names);
+  Diagnostic& d = diags.Report(DiagCode::kCommandArgMismatch, arg.loc,
+                               callee + " has no parameter " + Quote(arg.name) +
+                                   (guess.empty() ? " (it has " + Join(names, ", ") + ")"
+                                                  : "; did you mean " + Quote(guess) + "?"));
+  if (!guess.empty()) d.fix = FixHint{arg.loc, guess};
 }
 
 }  // namespace tcc::resolve

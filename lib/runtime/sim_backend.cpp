@@ -337,18 +337,7 @@ int SimBackend::ScrewAtBit() const {
 // one other part's material.
 bool SimBackend::InHole(int screw) const {
   const Part& p = bundle_.parts[screw];
-  ContactParams params;
-  for (size_t j = 0; j < bundle_.parts.size(); ++j) {
-    if (static_cast<int>(j) == screw) continue;
-    for (const Cylinder& pc : p.cylinders) {
-      for (const Cylinder& hc : bundle_.parts[j].cylinders) {
-        if (pc.hole || !hc.hole) continue;
-        if (PegDepth(CylinderOf(p, pc, params), part_pose_[screw],
-                     CylinderOf(bundle_.parts[j], hc, params), part_pose_[j], params))
-          return true;
-      }
-    }
-  }
+  if (ShaftInHole(screw)) return true;
   auto m = options_.meshes.find(p.name);
   if (m == options_.meshes.end() || !m->second) return false;
   auto tip_feature = p.features.find("tip");
@@ -423,24 +412,38 @@ void SimBackend::AddTable(int body, ContactResult* result) const {
   result->max_depth = std::max(result->max_depth, depth);
 }
 
+std::optional<SimBackend::Mate> SimBackend::ShaftInHole(int part) const {
+  const Part& p = bundle_.parts[part];
+  ContactParams params;
+  for (size_t j = 0; j < bundle_.parts.size(); ++j) {
+    if (static_cast<int>(j) == part) continue;
+    for (const Cylinder& pc : p.cylinders) {
+      if (pc.hole) continue;
+      for (const Cylinder& hc : bundle_.parts[j].cylinders) {
+        if (!hc.hole) continue;
+        std::optional<double> depth =
+            PegDepth(CylinderOf(p, pc, params), part_pose_[part],
+                     CylinderOf(bundle_.parts[j], hc, params), part_pose_[j], params);
+        if (depth) return Mate{&pc, &hc, *depth};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+double SimBackend::TcpOutsideBox(int part) const {
+  auto m = options_.meshes.find(bundle_.parts[part].name);
+  if (m == options_.meshes.end() || !m->second) return std::numeric_limits<double>::infinity();
+  const Vec3 local = part_pose_[part].Inverse().Apply(s_.tcp.position);
+  return (local - m->second->max).cwiseMax(m->second->min - local).cwiseMax(Vec3::Zero()).norm();
+}
+
 double SimBackend::SeatTravel() const {
   if (held_ >= 0) {
-    const Part& screw = bundle_.parts[held_];
-    ContactParams params;
-    for (size_t j = 0; j < bundle_.parts.size(); ++j) {
-      if (static_cast<int>(j) == held_) continue;
-      for (const Cylinder& pc : screw.cylinders) {
-        if (pc.hole) continue;
-        for (const Cylinder& hc : bundle_.parts[j].cylinders) {
-          if (!hc.hole) continue;
-          CylinderGeom peg = CylinderOf(screw, pc, params);
-          CylinderGeom hole = CylinderOf(bundle_.parts[j], hc, params);
-          std::optional<double> depth =
-              PegDepth(peg, part_pose_[held_], hole, part_pose_[j], params);
-          if (depth)
-            return std::max(0.0, std::min(pc.z_max - pc.z_min, hc.z_max - hc.z_min) - *depth);
-        }
-      }
+    if (std::optional<Mate> m = ShaftInHole(held_)) {
+      return std::max(
+          0.0,
+          std::min(m->shaft->z_max - m->shaft->z_min, m->hole->z_max - m->hole->z_min) - m->depth);
     }
   }
   return k_.screw_turns * Num(act_, "pitch", k_.screw_pitch);

@@ -76,6 +76,16 @@ class SimBackend : public Backend {
   bool InFeeder(size_t part, bool in_world) const;
   static model::Pose FeederPose(const model::Pose& pose);
   double SeatTravel() const;
+  /// How far the TCP is outside \p part's mesh's bounding box (0 inside; +inf without a mesh).
+  double TcpOutsideBox(int part) const;
+  /// The first hole of another part that a shaft of \p part is aligned with and reaches into:
+  /// the two cylinders and how deep the shaft's end is past the hole's entry.
+  struct Mate {
+    const Cylinder* shaft = nullptr;
+    const Cylinder* hole = nullptr;
+    double depth = 0;
+  };
+  std::optional<Mate> ShaftInHole(int part) const;
   void Drop(int part);
   void AddTable(int body, ContactResult* result) const;
   int ScrewAtBit() const;

@@ -79,15 +79,7 @@ void SimBackend::UpdateSensors(double t) {
     // down onto what supports it (seats it), and the force builds from that contact.
     // On the part: the closed fingers (wider than a hole through it) within its bounding box.
     int part = PartIndex(act_.part);
-    auto mesh = part >= 0 ? options_.meshes.find(bundle_.parts[part].name) : options_.meshes.end();
-    bool on_part = false;
-    if (mesh != options_.meshes.end() && mesh->second && !bundle_.parts[part].fixed &&
-        !in_feeder_[part]) {
-      const Vec3 local = part_pose_[part].Inverse().Apply(s_.tcp.position);
-      on_part = (local.array() >= mesh->second->min.array()).all() &&
-                (local.array() <= mesh->second->max.array()).all();
-    }
-    if (on_part) {
+    if (part >= 0 && !bundle_.parts[part].fixed && !in_feeder_[part] && TcpOutsideBox(part) == 0) {
       held_ = part;
       driven_ = true;
       handled_[part] = true;
@@ -261,13 +253,9 @@ std::string SimBackend::Grip(bool close) {
     auto g = p.features.find("grasp");
     Vec3 point = part_pose_[i].Apply(g != p.features.end() ? g->second.position : Vec3::Zero());
     double d = (point - s_.tcp.position).norm();
-    auto m = options_.meshes.find(p.name);
-    if (m != options_.meshes.end() && m->second) {
-      // The gripper also takes the part when the TCP is at (or in) its bounding box.
-      Vec3 local = part_pose_[i].Inverse().Apply(s_.tcp.position);
-      Vec3 out = (local - m->second->max).cwiseMax(m->second->min - local).cwiseMax(Vec3::Zero());
-      d = g == p.features.end() ? out.norm() : std::min(d, out.norm());
-    }
+    // The gripper also takes the part when the TCP is at (or in) its bounding box.
+    const double out = TcpOutsideBox(static_cast<int>(i));
+    if (std::isfinite(out)) d = g == p.features.end() ? out : std::min(d, out);
     bool preferred = p.name == act_.part;
     if (d < best_distance || (preferred && d <= best_distance)) {
       best = static_cast<int>(i);
